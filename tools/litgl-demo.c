@@ -14,18 +14,17 @@
 #include <GL/gl.h>
 #include <GL/litgl.h>
 
-#include <errno.h>
 #include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "common/image.h"
+#include "common/options.h"
 #include "common/scene.h"
 #include "demo/demo.h"
 #include "demo/view.h"
 
-#define EXIT_USAGE 2
 #define MAX_SIDE 16384
 #define MAX_FRAMES 10000000
 #define SCRIPT_DT (1.0 / 30.0) /* seconds a scripted frame stands for */
@@ -107,41 +106,7 @@ static void usage(FILE *f)
 
 static int bad_usage(const char *fmt, const char *arg)
 {
-    fprintf(stderr, "litgl-demo: ");
-    fprintf(stderr, fmt, arg);
-    fprintf(stderr, "\nTry 'litgl-demo --help'.\n");
-    return EXIT_USAGE;
-}
-
-static bool parse_long(const char *s, long lo, long hi, long *out)
-{
-    char *end;
-    errno = 0;
-    long v = strtol(s, &end, 10);
-    if (end == s || *end || errno || v < lo || v > hi)
-        return false;
-    *out = v;
-    return true;
-}
-
-static bool parse_size(const char *s, int *w, int *h)
-{
-    char buf[64];
-    long lw, lh;
-    if (strlen(s) >= sizeof buf)
-        return false;
-    strcpy(buf, s);
-    char *x = strchr(buf, 'x');
-    if (!x)
-        x = strchr(buf, 'X');
-    if (!x)
-        return false;
-    *x = '\0';
-    if (!parse_long(buf, 1, MAX_SIDE, &lw) || !parse_long(x + 1, 1, MAX_SIDE, &lh))
-        return false;
-    *w = (int)lw;
-    *h = (int)lh;
-    return true;
+    return tc_usage_error("litgl-demo", fmt, arg);
 }
 
 static int check_keys(const char *keys)
@@ -161,30 +126,13 @@ static int parse_args(int argc, char **argv, options *o)
     *o = (options){.scene = TC_SCENE_TEAPOTS, .width = 500, .height = 600,
                    .mode = DEMO_FLOAT};
     static const char *const valued[] = {"--scene", "--size", "--mode", "--tess",
-                                         "--frames", "--keys", "--screenshot", "--data"};
-    for (int i = 1; i < argc; i++) {
-        char name[32];
-        const char *arg = argv[i], *value = NULL;
-        const char *eq = strchr(arg, '=');
-        size_t len = eq ? (size_t)(eq - arg) : strlen(arg);
-        if (strncmp(arg, "--", 2) != 0 || len >= sizeof name)
-            return bad_usage("unexpected argument '%s'", arg);
-        memcpy(name, arg, len);
-        name[len] = '\0';
-        bool wants_value = false;
-        for (size_t k = 0; k < sizeof valued / sizeof valued[0]; k++)
-            wants_value = wants_value || strcmp(name, valued[k]) == 0;
-        if (wants_value) {
-            if (eq)
-                value = eq + 1;
-            else if (i + 1 < argc)
-                value = argv[++i];
-            else
-                return bad_usage("option %s needs a value", name);
-        } else if (eq) {
-            return bad_usage("option %s takes no value", name);
-        }
-
+                                         "--frames", "--keys", "--screenshot", "--data",
+                                         NULL};
+    tc_args args;
+    tc_args_init(&args, "litgl-demo", argc, argv, valued);
+    int more;
+    while ((more = tc_args_next(&args)) == 1) {
+        const char *name = args.name, *value = args.value, *arg = args.arg;
         long n;
         if (strcmp(name, "--help") == 0) {
             usage(stdout);
@@ -193,17 +141,17 @@ static int parse_args(int argc, char **argv, options *o)
             if (tc_scene_parse_kind(value, &o->scene))
                 return bad_usage("unknown scene '%s' (teapots, sphere or bunny)", value);
         } else if (strcmp(name, "--size") == 0) {
-            if (!parse_size(value, &o->width, &o->height))
+            if (!tc_parse_size(value, MAX_SIDE, &o->width, &o->height))
                 return bad_usage("bad size '%s' (WxH, each 1..16384)", value);
         } else if (strcmp(name, "--mode") == 0) {
             if (demo_mode_parse(value, &o->mode))
                 return bad_usage("unknown mode '%s' (fast, float, double or mesa)", value);
         } else if (strcmp(name, "--tess") == 0) {
-            if (!parse_long(value, 1, 8192, &n))
+            if (!tc_parse_long(value, 1, 8192, &n))
                 return bad_usage("bad tessellation '%s' (an integer 1..8192)", value);
             o->tess = (int)n;
         } else if (strcmp(name, "--frames") == 0) {
-            if (!parse_long(value, 1, MAX_FRAMES, &o->frames))
+            if (!tc_parse_long(value, 1, MAX_FRAMES, &o->frames))
                 return bad_usage("bad frame count '%s' (an integer 1..10000000)", value);
         } else if (strcmp(name, "--keys") == 0) {
             int rc = check_keys(value);
@@ -222,6 +170,8 @@ static int parse_args(int argc, char **argv, options *o)
             return bad_usage("unknown option '%s'", arg);
         }
     }
+    if (more)
+        return more;
     long nkeys = o->keys ? (long)strlen(o->keys) : 0;
     if (o->frames && nkeys > o->frames)
         return bad_usage("--keys has more keys than --frames has frames%s", "");

@@ -12,17 +12,15 @@
 
 #include <GL/litgl.h>
 
-#include <errno.h>
-#include <limits.h>
 #include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "common/image.h"
+#include "common/options.h"
 #include "common/scene.h"
 
-#define EXIT_USAGE 2
 #define DIFF_GAIN 64.0f /* a 1-level difference shows as 64 levels */
 #define MAX_SIDE 16384
 
@@ -78,36 +76,7 @@ static void usage(FILE *f)
 
 static int bad_usage(const char *fmt, const char *arg)
 {
-    fprintf(stderr, "litgl-render: ");
-    fprintf(stderr, fmt, arg);
-    fprintf(stderr, "\nTry 'litgl-render --help'.\n");
-    return EXIT_USAGE;
-}
-
-static bool parse_int(const char *s, int lo, int hi, int *out)
-{
-    char *end;
-    errno = 0;
-    long v = strtol(s, &end, 10);
-    if (end == s || *end || errno || v < lo || v > hi)
-        return false;
-    *out = (int)v;
-    return true;
-}
-
-static bool parse_size(const char *s, int *w, int *h)
-{
-    char buf[64];
-    if (strlen(s) >= sizeof buf)
-        return false;
-    strcpy(buf, s);
-    char *x = strchr(buf, 'x');
-    if (!x)
-        x = strchr(buf, 'X');
-    if (!x)
-        return false;
-    *x = '\0';
-    return parse_int(buf, 1, MAX_SIDE, w) && parse_int(x + 1, 1, MAX_SIDE, h);
+    return tc_usage_error("litgl-render", fmt, arg);
 }
 
 static bool parse_precision(const char *s, GLint *out)
@@ -133,30 +102,13 @@ static int parse_args(int argc, char **argv, options *o)
     o->width = 500;
     o->height = 600;
     static const char *const valued[] = {"--scene", "--size", "--out", "--precision",
-                                         "--tess", "--data", "--backend"};
-    for (int i = 1; i < argc; i++) {
-        char name[32];
-        const char *arg = argv[i], *value = NULL;
-        const char *eq = strchr(arg, '=');
-        size_t len = eq ? (size_t)(eq - arg) : strlen(arg);
-        if (strncmp(arg, "--", 2) != 0 || len >= sizeof name)
-            return bad_usage("unexpected argument '%s'", arg);
-        memcpy(name, arg, len);
-        name[len] = '\0';
-        bool wants_value = false;
-        for (size_t k = 0; k < sizeof valued / sizeof valued[0]; k++)
-            wants_value = wants_value || strcmp(name, valued[k]) == 0;
-        if (wants_value) {
-            if (eq)
-                value = eq + 1;
-            else if (i + 1 < argc)
-                value = argv[++i];
-            else
-                return bad_usage("option %s needs a value", name);
-        } else if (eq) {
-            return bad_usage("option %s takes no value", name);
-        }
-
+                                         "--tess", "--data", "--backend", NULL};
+    tc_args args;
+    tc_args_init(&args, "litgl-render", argc, argv, valued);
+    int more;
+    while ((more = tc_args_next(&args)) == 1) {
+        const char *name = args.name, *value = args.value, *arg = args.arg;
+        long n;
         if (strcmp(name, "--help") == 0) {
             usage(stdout);
             return 0;
@@ -171,7 +123,7 @@ static int parse_args(int argc, char **argv, options *o)
             else
                 return bad_usage("unknown backend '%s' (osmesa or egl)", value);
         } else if (strcmp(name, "--size") == 0) {
-            if (!parse_size(value, &o->width, &o->height))
+            if (!tc_parse_size(value, MAX_SIDE, &o->width, &o->height))
                 return bad_usage("bad size '%s' (WxH, each 1..16384)", value);
         } else if (strcmp(name, "--out") == 0) {
             if (!*value)
@@ -182,8 +134,9 @@ static int parse_args(int argc, char **argv, options *o)
                 return bad_usage("unknown precision '%s' (fast, float or double)", value);
             o->precision_name = value;
         } else if (strcmp(name, "--tess") == 0) {
-            if (!parse_int(value, 1, 8192, &o->tess))
+            if (!tc_parse_long(value, 1, 8192, &n))
                 return bad_usage("bad tessellation '%s' (an integer 1..8192)", value);
+            o->tess = (int)n;
         } else if (strcmp(name, "--data") == 0) {
             if (!*value)
                 return bad_usage("empty data directory%s", "");
@@ -200,6 +153,8 @@ static int parse_args(int argc, char **argv, options *o)
             return bad_usage("unknown option '%s'", arg);
         }
     }
+    if (more)
+        return more;
     if (o->mesa && o->compare)
         return bad_usage("--mesa and --compare do not go together (--compare "
                          "renders with both)%s", "");

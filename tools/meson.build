@@ -4,6 +4,7 @@
 tools_common = static_library('tools_common',
   files(
     'common/util.c',
+    'common/options.c',
     'common/mesh.c',
     'common/ply.c',
     'common/teapot.c',

@@ -56,8 +56,51 @@ int tc_scene_load(tc_scene *s, const tc_scene_options *opt, tc_err *err);
 void tc_scene_free(tc_scene *s);
 
 /* Viewport, projection, lights, materials, clear, draw; glFinish is left
- * to the caller. */
+ * to the caller.  It is the pieces below in order: tc_scene_base_state,
+ * the rig's lights (tc_scene_rig_apply), tc_scene_projection, a clear,
+ * and tc_scene_draw with the scene's own materials. */
 void tc_scene_render(const tc_scene *s, int width, int height);
+
+/* ---- the pieces, for programs that change the lighting in between ---- */
+
+/* One light as a scene sets it, with the modelview at identity (so the
+ * position is in eye coordinates). */
+typedef struct tc_rig_light {
+    float ambient[4], diffuse[4], specular[4], position[4];
+} tc_rig_light;
+
+/* A scene's lights and light model. */
+typedef struct tc_rig {
+    int count; /* lights 0 .. count-1 are on */
+    tc_rig_light light[2];
+    float model_ambient[4];
+    bool local_viewer;
+    float center[3]; /* the scene's middle in eye coordinates */
+} tc_rig;
+
+const tc_rig *tc_scene_rig(tc_scene_kind kind);
+
+/* Every piece of state the scenes rely on other than lights, materials and
+ * projection, at its GL default or the scenes' value: lights off, depth
+ * test, smooth shading, GL_NORMALIZE, lighting on, the viewport, the
+ * clear values, modelview selected and at identity. */
+void tc_scene_base_state(int width, int height);
+
+/* Lights 0..7 off, then the rig's lights set (modelview at identity) and
+ * enabled, and the light model (two-sided off, single colour). */
+void tc_scene_rig_apply(const tc_rig *r);
+
+/* The scene's projection matrix; leaves GL_MODELVIEW selected. */
+void tc_scene_projection(tc_scene_kind kind, int width, int height);
+
+/* Called before each object with its front material; NULL in
+ * tc_scene_draw means glMaterial on GL_FRONT. */
+typedef void (*tc_material_fn)(void *user, const float ambient[4], const float diffuse[4],
+                               const float specular[4], float shininess);
+
+/* The objects: modelview loaded from identity, each object's material
+ * through `material`, then its mesh.  Returns the vertices submitted. */
+long long tc_scene_draw(const tc_scene *s, tc_material_fn material, void *user);
 
 /* Draw a mesh with the current state: client vertex arrays and
  * glDrawElements(GL_TRIANGLES, GL_UNSIGNED_INT), or glBegin/glEnd. */

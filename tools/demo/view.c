@@ -1,10 +1,10 @@
 /* view.c: the demo's scenes in GL 1.x, tc_scene_render's pictures with
  * the demo's controls on the lighting state.
  *
- * The lights, materials and projections repeat scene.c's (tools/common
- * draws and sets up in one call, leaving no place between the two for the
- * demo's changes); tests/demo checks that the default picture still
- * matches litgl-render's, so a change there shows up as a failing test.
+ * The scenes' lights, projections and objects are scene.c's own pieces
+ * (tc_scene_rig, tc_scene_projection, tc_scene_draw); the demo changes
+ * the lights and materials between them.  tests/demo checks that the
+ * default picture matches litgl-render's.
  */
 #include "view.h"
 
@@ -18,79 +18,28 @@
 #define CHECKER_CELL 8  /* texels per square */
 #define PI 3.14159265358979323846 /* M_PI is not C11 */
 
-/* A scene's lights, as scene.c sets them with the modelview at identity
- * (so in eye coordinates), and where the demo's changes aim. */
-typedef struct rig_light {
-    GLfloat ambient[4], diffuse[4], specular[4], position[4];
-} rig_light;
-
-typedef struct rig {
-    int count;
-    rig_light light[2];
-    GLfloat model_ambient[4];
-    GLfloat center[3];   /* the scene's middle, eye space: orbit axis, spot aim */
-    GLfloat reach;       /* how far from it a directional light is put when
-                            attenuation or spot needs a position */
+/* Where the demo's changes aim, per scene: how far from the centre a
+ * directional light is put when attenuation or spot needs a position,
+ * and the cone. */
+typedef struct aim {
+    GLfloat reach;
     GLfloat spot_cutoff; /* degrees */
     GLfloat spot_exponent;
-} rig;
+} aim;
 
 static const GLfloat black[4] = {0.0f, 0.0f, 0.0f, 1.0f};
 static const GLfloat glow[4] = {0.3f, 0.18f, 0.05f, 1.0f};
 
-/* teapots.c's light: white, directional, from above and in front. */
-static const rig teapots_rig = {
-    .count = 1,
-    .light = {{.ambient = {0.0f, 0.0f, 0.0f, 1.0f},
-               .diffuse = {1.0f, 1.0f, 1.0f, 1.0f},
-               .specular = {1.0f, 1.0f, 1.0f, 1.0f},
-               .position = {0.0f, 3.0f, 3.0f, 0.0f}}},
-    .model_ambient = {0.2f, 0.2f, 0.2f, 1.0f},
-    .center = {8.0f, 9.5f, 0.0f}, /* the middle of the 4 x 6 grid */
-    .reach = 14.0f,
-    .spot_cutoff = 30.0f,
-    .spot_exponent = 4.0f,
+static const aim aims[3] = {
+    [TC_SCENE_TEAPOTS] = {.reach = 14.0f, .spot_cutoff = 30.0f, .spot_exponent = 4.0f},
+    /* The sphere is 11.3 degrees wide seen from its light. */
+    [TC_SCENE_SPHERE] = {.reach = 5.0f, .spot_cutoff = 8.0f, .spot_exponent = 4.0f},
+    [TC_SCENE_BUNNY] = {.reach = 3.0f, .spot_cutoff = 20.0f, .spot_exponent = 4.0f},
 };
 
-/* A white positional light above, right and in front of the sphere. */
-static const rig sphere_rig = {
-    .count = 1,
-    .light = {{.ambient = {0.05f, 0.05f, 0.05f, 1.0f},
-               .diffuse = {1.0f, 1.0f, 1.0f, 1.0f},
-               .specular = {1.0f, 1.0f, 1.0f, 1.0f},
-               .position = {2.0f, 2.5f, 1.0f, 1.0f}}},
-    .model_ambient = {0.2f, 0.2f, 0.2f, 1.0f},
-    .center = {0.0f, 0.0f, -3.0f},
-    .reach = 5.0f,
-    .spot_cutoff = 8.0f, /* the sphere is 11.3 degrees wide from the light */
-    .spot_exponent = 4.0f,
-};
-
-/* A warm directional key light and a dim bluish positional fill. */
-static const rig bunny_rig = {
-    .count = 2,
-    .light = {{.ambient = {0.0f, 0.0f, 0.0f, 1.0f},
-               .diffuse = {0.9f, 0.88f, 0.82f, 1.0f},
-               .specular = {0.6f, 0.6f, 0.6f, 1.0f},
-               .position = {1.0f, 1.0f, 1.5f, 0.0f}},
-              {.ambient = {0.0f, 0.0f, 0.0f, 1.0f},
-               .diffuse = {0.25f, 0.3f, 0.45f, 1.0f},
-               .specular = {0.0f, 0.0f, 0.0f, 1.0f},
-               .position = {-3.0f, -1.5f, 2.0f, 1.0f}}},
-    .model_ambient = {0.2f, 0.2f, 0.2f, 1.0f},
-    .center = {0.0f, 0.0f, 0.0f},
-    .reach = 3.0f,
-    .spot_cutoff = 20.0f,
-    .spot_exponent = 4.0f,
-};
-
-static const rig *rig_for(tc_scene_kind kind)
+static const aim *aim_for(tc_scene_kind kind)
 {
-    switch (kind) {
-    case TC_SCENE_SPHERE: return &sphere_rig;
-    case TC_SCENE_BUNNY: return &bunny_rig;
-    default: return &teapots_rig;
-    }
+    return &aims[(unsigned)kind < 3 ? kind : TC_SCENE_TEAPOTS];
 }
 
 /* ---- texture ---------------------------------------------------------- */
@@ -157,14 +106,15 @@ static void texture_state(const demo_view *v, const tc_scene *s, bool on)
 /* Light i's position: turned about the vertical axis through the centre
  * (light 0 only), then, if attenuation or spot needs one, a directional
  * light becomes a point at the rig's reach in the same direction. */
-static void light_position(const rig *r, int i, const demo_state *st, GLfloat out[4])
+static void light_position(const tc_rig *r, const aim *a, int i, const demo_state *st,
+                           GLfloat out[4])
 {
     const GLfloat *p = r->light[i].position;
     double rel[3];
     for (int k = 0; k < 3; k++)
         rel[k] = p[3] == 0.0f ? p[k] : p[k] - r->center[k];
     if (i == 0 && st->orbit != 0.0) {
-        double a = st->orbit * PI / 180.0, c = cos(a), s = sin(a);
+        double ang = st->orbit * PI / 180.0, c = cos(ang), s = sin(ang);
         double x = rel[0] * c + rel[2] * s, z = -rel[0] * s + rel[2] * c;
         rel[0] = x;
         rel[2] = z;
@@ -185,11 +135,11 @@ static void light_position(const rig *r, int i, const demo_state *st, GLfloat ou
     }
     double len = sqrt(rel[0] * rel[0] + rel[1] * rel[1] + rel[2] * rel[2]);
     for (int k = 0; k < 3; k++)
-        out[k] = (GLfloat)(r->center[k] + rel[k] / len * r->reach);
+        out[k] = (GLfloat)(r->center[k] + rel[k] / len * a->reach);
     out[3] = 1.0f;
 }
 
-static double distance_to_center(const rig *r, const GLfloat pos[4])
+static double distance_to_center(const tc_rig *r, const GLfloat pos[4])
 {
     double d2 = 0.0;
     for (int k = 0; k < 3; k++) {
@@ -201,7 +151,7 @@ static double distance_to_center(const rig *r, const GLfloat pos[4])
 
 /* Attenuation 1 at the scene's centre, rising to 1/0.2 at the light and
  * falling off with the square of the distance beyond. */
-static void light_attenuation(GLenum light, const rig *r, const GLfloat pos[4], bool on)
+static void light_attenuation(GLenum light, const tc_rig *r, const GLfloat pos[4], bool on)
 {
     GLfloat k0 = 1.0f, k1 = 0.0f, k2 = 0.0f;
     if (on && pos[3] != 0.0f) {
@@ -214,7 +164,8 @@ static void light_attenuation(GLenum light, const rig *r, const GLfloat pos[4], 
     glLightf(light, GL_QUADRATIC_ATTENUATION, k2);
 }
 
-static void light_spot(GLenum light, const rig *r, const GLfloat pos[4], bool on)
+static void light_spot(GLenum light, const tc_rig *r, const aim *a, const GLfloat pos[4],
+                       bool on)
 {
     GLfloat dir[3] = {0.0f, 0.0f, -1.0f};
     GLfloat cutoff = 180.0f, exponent = 0.0f;
@@ -222,8 +173,8 @@ static void light_spot(GLenum light, const rig *r, const GLfloat pos[4], bool on
         double d = distance_to_center(r, pos);
         for (int k = 0; k < 3; k++)
             dir[k] = (GLfloat)((r->center[k] - pos[k]) / d);
-        cutoff = r->spot_cutoff;
-        exponent = r->spot_exponent;
+        cutoff = a->spot_cutoff;
+        exponent = a->spot_exponent;
     }
     glLightfv(light, GL_SPOT_DIRECTION, dir);
     glLightf(light, GL_SPOT_CUTOFF, cutoff);
@@ -231,21 +182,21 @@ static void light_spot(GLenum light, const rig *r, const GLfloat pos[4], bool on
 }
 
 /* With the modelview at identity, so every position is in eye space. */
-static void lights(const rig *r, const demo_state *st)
+static void lights(const tc_rig *r, const aim *a, const demo_state *st)
 {
     for (int i = 0; i < 8; i++)
         glDisable((GLenum)(GL_LIGHT0 + i));
     for (int i = 0; i < r->count; i++) {
-        const rig_light *l = &r->light[i];
+        const tc_rig_light *l = &r->light[i];
         GLenum light = (GLenum)(GL_LIGHT0 + i);
         GLfloat pos[4];
-        light_position(r, i, st, pos);
+        light_position(r, a, i, st, pos);
         glLightfv(light, GL_AMBIENT, st->ambient ? l->ambient : black);
         glLightfv(light, GL_DIFFUSE, st->diffuse ? l->diffuse : black);
         glLightfv(light, GL_SPECULAR, st->specular ? l->specular : black);
         glLightfv(light, GL_POSITION, pos);
         light_attenuation(light, r, pos, st->attenuation);
-        light_spot(light, r, pos, st->spot);
+        light_spot(light, r, a, pos, st->spot);
         glEnable(light);
     }
     glLightModelfv(GL_LIGHT_MODEL_AMBIENT, st->ambient ? r->model_ambient : black);
@@ -263,9 +214,12 @@ static GLfloat shininess(const demo_state *st, float base)
     return (GLfloat)(v < 128.0 ? v : 128.0);
 }
 
-static void front_material(const demo_state *st, const float ambient[4],
-                           const float diffuse[4], const float specular[4], float shin)
+/* tc_scene_draw's material hook: the scene's front material with the
+ * demo's shininess scale. */
+static void front_material(void *user, const float ambient[4], const float diffuse[4],
+                           const float specular[4], float shin)
 {
+    const demo_state *st = user;
     glMaterialfv(GL_FRONT, GL_AMBIENT, ambient);
     glMaterialfv(GL_FRONT, GL_DIFFUSE, diffuse);
     glMaterialfv(GL_FRONT, GL_SPECULAR, specular);
@@ -287,114 +241,10 @@ static void back_material(const demo_state *st)
     glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, st->emission ? glow : black);
 }
 
-/* ---- projections and draws (scene.c's) -------------------------------- */
-
-static void teapots_projection(int w, int h)
-{
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    if (w <= h)
-        glOrtho(0.0, 16.0, 0.0, 16.0 * (GLfloat)h / (GLfloat)w, -10.0, 10.0);
-    else
-        glOrtho(0.0, 16.0 * (GLfloat)w / (GLfloat)h, 0.0, 16.0, -10.0, 10.0);
-    glMatrixMode(GL_MODELVIEW);
-}
-
-static long long draw_teapots(const tc_scene *s, const demo_state *st)
-{
-    static const GLfloat column_x[4] = {2.0f, 6.0f, 10.0f, 14.0f};
-    static const GLfloat row_y[6] = {17.0f, 14.0f, 11.0f, 8.0f, 5.0f, 2.0f};
-    long long vertices = 0;
-    glLoadIdentity();
-    for (size_t i = 0; i < 24 && i < s->materials.count; i++) {
-        const tc_material *m = &s->materials.items[i];
-        glPushMatrix();
-        glTranslatef(column_x[i / 6], row_y[i % 6], 0.0f);
-        front_material(st, m->ambient, m->diffuse, m->specular, m->shininess);
-        glPushMatrix();
-        glRotatef(270.0f, 1.0f, 0.0f, 0.0f); /* glutSolidTeapot(1.0) */
-        glScalef(0.5f, 0.5f, 0.5f);
-        glTranslatef(0.0f, 0.0f, -1.5f);
-        tc_mesh_draw(&s->mesh, false);
-        glPopMatrix();
-        glPopMatrix();
-        vertices += 3 * (long long)s->mesh.triangle_count;
-    }
-    return vertices;
-}
-
-static void sphere_projection(int w, int h)
-{
-    /* Fill about 85% of the smaller side with the sphere, asin(1/3) wide. */
-    double half_near = 0.354 / 0.85, aspect = (double)w / (double)h;
-    double x = aspect >= 1.0 ? half_near * aspect : half_near;
-    double y = aspect >= 1.0 ? half_near : half_near / aspect;
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glFrustum(-x, x, -y, y, 1.0, 10.0);
-    glMatrixMode(GL_MODELVIEW);
-}
-
-static long long draw_sphere(const tc_scene *s, const demo_state *st)
-{
-    static const GLfloat ambient[] = {0.25f, 0.06f, 0.05f, 1.0f};
-    static const GLfloat diffuse[] = {0.8f, 0.18f, 0.12f, 1.0f};
-    static const GLfloat specular[] = {0.7f, 0.7f, 0.7f, 1.0f};
-    front_material(st, ambient, diffuse, specular, 40.0f);
-    glLoadIdentity();
-    glTranslatef(0.0f, 0.0f, -3.0f);
-    tc_mesh_draw(&s->mesh, false);
-    return 3 * (long long)s->mesh.triangle_count;
-}
-
-static void bunny_projection(int w, int h)
-{
-    double aspect = (double)w / (double)h, m = 1.05; /* a 5% margin */
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    if (aspect >= 1.0)
-        glOrtho(-m * aspect, m * aspect, -m, m, -10.0, 10.0);
-    else
-        glOrtho(-m, m, -m / aspect, m / aspect, -10.0, 10.0);
-    glMatrixMode(GL_MODELVIEW);
-}
-
-static long long draw_bunny(const tc_scene *s, const demo_state *st)
-{
-    static const GLfloat ambient[] = {0.2f, 0.18f, 0.15f, 1.0f};
-    static const GLfloat diffuse[] = {0.8f, 0.72f, 0.6f, 1.0f};
-    static const GLfloat specular[] = {0.35f, 0.35f, 0.35f, 1.0f};
-    front_material(st, ambient, diffuse, specular, 24.0f);
-    glLoadIdentity();
-    float k = 1.0f / s->half_extent;
-    glScalef(k, k, k); /* GL_NORMALIZE undoes this for the normals */
-    glTranslatef(-s->center[0], -s->center[1], -s->center[2]);
-    tc_mesh_draw(&s->mesh, false);
-    return 3 * (long long)s->mesh.triangle_count;
-}
-
 /* ---- the frame -------------------------------------------------------- */
 
-/* Everything else the picture depends on, at the values scene.c uses. */
-static void fixed_state(int width, int height)
-{
-    glDisable(GL_COLOR_MATERIAL);
-    glFrontFace(GL_CCW);
-    glViewport(0, 0, width, height);
-    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-    glClearDepth(1.0);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDisable(GL_CULL_FACE);
-    glShadeModel(GL_SMOOTH);
-    glEnable(GL_LIGHTING);
-    glEnable(GL_NORMALIZE);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-}
-
 /* Keep the half of the scene behind its centre (eye space). */
-static void cut_state(const rig *r, bool on)
+static void cut_state(const tc_rig *r, bool on)
 {
     if (!on) {
         glDisable(GL_CLIP_PLANE0);
@@ -419,21 +269,14 @@ unsigned int demo_view_set_mode(demo_mode mode)
 long long demo_view_render(const demo_view *v, const tc_scene *s, const demo_state *st,
                            int width, int height)
 {
-    const rig *r = rig_for(s->kind);
-    fixed_state(width, height);
-    lights(r, st);
+    const tc_rig *r = tc_scene_rig(s->kind);
+    tc_scene_base_state(width, height);
+    lights(r, aim_for(s->kind), st);
     back_material(st);
     texture_state(v, s, st->texture);
     cut_state(r, st->cut);
-    switch (s->kind) {
-    case TC_SCENE_SPHERE: sphere_projection(width, height); break;
-    case TC_SCENE_BUNNY: bunny_projection(width, height); break;
-    default: teapots_projection(width, height); break;
-    }
+    tc_scene_projection(s->kind, width, height);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    switch (s->kind) {
-    case TC_SCENE_SPHERE: return draw_sphere(s, st);
-    case TC_SCENE_BUNNY: return draw_bunny(s, st);
-    default: return draw_teapots(s, st);
-    }
+    /* demo_state is read only; the hook's user pointer is not const. */
+    return tc_scene_draw(s, front_material, (void *)st);
 }
