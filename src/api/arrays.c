@@ -247,6 +247,22 @@ static bool valid_index_type(GLenum type)
     return type == GL_UNSIGNED_BYTE || type == GL_UNSIGNED_SHORT || type == GL_UNSIGNED_INT;
 }
 
+/* A lit draw reads litgl's copies of buffer objects, which a context
+ * sharing them may change from another thread meanwhile. */
+static void locked_draw_arrays(lgl_context *c, GLenum mode, GLint first, GLsizei count)
+{
+    lgl_buffers_read_begin(c);
+    lgl_vertex_draw_arrays(c, mode, first, count);
+    lgl_buffers_read_end(c);
+}
+
+static void locked_draw_elements(lgl_context *c, GLenum mode, GLsizei count, GLenum type, const void *indices)
+{
+    lgl_buffers_read_begin(c);
+    lgl_vertex_draw_elements(c, mode, count, type, indices);
+    lgl_buffers_read_end(c);
+}
+
 /* Common validation of the draws: GL_NO_ERROR, or the error GL gives. */
 static GLenum draw_error(lgl_context *c, GLenum mode, GLsizei count)
 {
@@ -284,7 +300,7 @@ void lgl_h_glDrawArrays(GLenum mode, GLint first, GLsizei count)
     if (draw_route(c, draw_error(c, mode, count), &forward)) {
         forward = first < 0;
         if (!forward)
-            lgl_vertex_draw_arrays(c, mode, first, count);
+            locked_draw_arrays(c, mode, first, count);
     }
     if (forward)
         c->gl.DrawArrays(mode, first, count);
@@ -303,7 +319,7 @@ void lgl_h_glDrawElements(GLenum mode, GLsizei count, GLenum type, const void *i
     lgl_context *c = lgl_cur();
     bool forward;
     if (draw_route(c, elements_error(c, mode, count, type), &forward))
-        lgl_vertex_draw_elements(c, mode, count, type, indices);
+        locked_draw_elements(c, mode, count, type, indices);
     else if (forward)
         c->gl.DrawElements(mode, count, type, indices);
 }
@@ -319,7 +335,7 @@ void lgl_h_glDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei co
     if (err == GL_NO_ERROR)
         err = elements_error(c, mode, count, type);
     if (draw_route(c, err, &forward))
-        lgl_vertex_draw_elements(c, mode, count, type, indices);
+        locked_draw_elements(c, mode, count, type, indices);
     else if (forward)
         LGL_FORWARD(c, DrawRangeElements, mode, start, end, count, type, indices);
 }
@@ -339,7 +355,7 @@ void lgl_h_glMultiDrawArrays(GLenum mode, const GLint *first, const GLsizei *cou
     if (draw_route(c, err, &forward)) {
         forward = negative_first; /* as in glDrawArrays */
         for (GLsizei d = 0; d < drawcount && !forward; d++)
-            lgl_vertex_draw_arrays(c, mode, first[d], count[d]);
+            locked_draw_arrays(c, mode, first[d], count[d]);
     }
     if (forward)
         LGL_FORWARD(c, MultiDrawArrays, mode, first, count, drawcount);
@@ -360,7 +376,7 @@ void lgl_h_glMultiDrawElements(GLenum mode, const GLsizei *count, GLenum type, c
         return;
     }
     for (GLsizei d = 0; d < drawcount; d++)
-        lgl_vertex_draw_elements(c, mode, count[d], type, indices[d]);
+        locked_draw_elements(c, mode, count[d], type, indices[d]);
 }
 
 void lgl_h_glArrayElement(GLint i) { lgl_vertex_array_element(lgl_cur(), i); }

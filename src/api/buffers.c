@@ -99,12 +99,14 @@ void lgl_h_glDeleteBuffers(GLsizei n, const GLuint *buffers)
         return;
     if (!lgl_api_settle(c, n < 0 ? GL_INVALID_VALUE : GL_NO_ERROR))
         return;
+    lgl_buffer_table *t = lgl_buffers_write_begin(c);
     for (GLsizei i = 0; i < n && buffers; i++) {
         if (buffers[i] == 0)
             continue;
-        lgl_buffer_delete(&c->imm.buffers, buffers[i]);
+        lgl_buffer_delete(t, buffers[i]);
         unbind_everywhere(&c->st, buffers[i]);
     }
+    lgl_buffers_write_end(c);
     LGL_FORWARD(c, DeleteBuffers, n, buffers);
 }
 
@@ -125,10 +127,14 @@ void lgl_h_glBufferData(GLenum target, GLsizeiptr size, const void *data, GLenum
     }
     if (!lgl_api_settle(c, err))
         return;
-    /* With no copy, draws from the buffer are the backend's, unlit. */
+    /* The copy and the backend's buffer change together, as one step for
+     * a sharing context in another thread.  With no copy, draws from the
+     * buffer are the backend's, unlit. */
+    lgl_buffer_table *t = lgl_buffers_write_begin(c);
     if (err == GL_NO_ERROR && name && size >= 0 && valid_usage(usage))
-        lgl_buffer_data(&c->imm.buffers, name, (size_t)size, data);
+        lgl_buffer_data(t, name, (size_t)size, data);
     LGL_FORWARD(c, BufferData, target, size, data, usage);
+    lgl_buffers_write_end(c);
 }
 
 void lgl_h_glBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, const void *data)
@@ -137,7 +143,7 @@ void lgl_h_glBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, cons
     if (!lgl_api_outside_begin(c))
         return;
     GLuint name = bound_buffer(c, target);
-    lgl_buffer *b = lgl_buffer_find(&c->imm.buffers, name);
+    lgl_buffer *b = lgl_buffer_find(lgl_buffers_write_begin(c), name);
     GLenum err = GL_NO_ERROR;
     if (tracked_binding(&c->st, target)) {
         if (name == 0)
@@ -147,12 +153,12 @@ void lgl_h_glBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, cons
         else if (b && b->mapped)
             err = GL_INVALID_OPERATION;
     }
-    if (!lgl_api_settle(c, err))
-        return;
     if (b && err == GL_NO_ERROR && data && offset >= 0 && size >= 0 && (size_t)offset <= b->size &&
         (size_t)size <= b->size - (size_t)offset && !b->mapped)
         memcpy(b->data + offset, data, (size_t)size);
-    LGL_FORWARD(c, BufferSubData, target, offset, size, data);
+    if (lgl_api_settle(c, err))
+        LGL_FORWARD(c, BufferSubData, target, offset, size, data);
+    lgl_buffers_write_end(c);
 }
 
 void *lgl_h_glMapBuffer(GLenum target, GLenum access)
@@ -161,11 +167,13 @@ void *lgl_h_glMapBuffer(GLenum target, GLenum access)
     if (!lgl_api_outside_begin(c))
         return NULL;
     void *p = c->gl.MapBuffer ? c->gl.MapBuffer(target, access) : NULL;
-    lgl_buffer *b = lgl_buffer_find(&c->imm.buffers, bound_buffer(c, target));
+    GLuint name = bound_buffer(c, target);
+    lgl_buffer *b = lgl_buffer_find(lgl_buffers_write_begin(c), name);
     if (p && b) {
         b->mapped = p;
         b->map_writes = access != GL_READ_ONLY;
     }
+    lgl_buffers_write_end(c);
     return p;
 }
 
@@ -177,7 +185,8 @@ GLboolean lgl_h_glUnmapBuffer(GLenum target)
     lgl_context *c = lgl_cur();
     if (!lgl_api_outside_begin(c))
         return GL_FALSE;
-    lgl_buffer *b = lgl_buffer_find(&c->imm.buffers, bound_buffer(c, target));
+    GLuint name = bound_buffer(c, target);
+    lgl_buffer *b = lgl_buffer_find(lgl_buffers_write_begin(c), name);
     bool write_back = b && b->mapped && b->map_writes;
     if (write_back && !c->gl.GetBufferSubData)
         memcpy(b->data, b->mapped, b->size);
@@ -186,5 +195,6 @@ GLboolean lgl_h_glUnmapBuffer(GLenum target)
     GLboolean ok = c->gl.UnmapBuffer ? c->gl.UnmapBuffer(target) : GL_FALSE;
     if (write_back && c->gl.GetBufferSubData)
         c->gl.GetBufferSubData(target, 0, (GLsizeiptr)b->size, b->data);
+    lgl_buffers_write_end(c);
     return ok;
 }

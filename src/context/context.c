@@ -121,6 +121,11 @@ static lgl_context *context_new(enum lgl_winsys ws, void *display, void *key, lg
     c->lookup_user = user;
     lgl_gl_table_resolve(&c->gl, lookup, user);
     lgl_dl_init(&c->dl, NULL);
+    c->imm.buffers = lgl_buffer_table_new();
+    if (!c->imm.buffers) {
+        fprintf(stderr, "litgl: out of memory creating a context\n");
+        abort();
+    }
     return c;
 }
 
@@ -145,9 +150,12 @@ void lgl_context_share_lists(lgl_context *c, lgl_context *with)
 {
     if (!c || !with || c == with)
         return;
-    /* A context shares from its creation, before it has lists of its own. */
+    /* A context shares from its creation, before it has lists or buffer
+     * objects of its own. */
     lgl_dl_fini(&c->dl);
     lgl_dl_init(&c->dl, &with->dl);
+    lgl_buffer_table_unref(c->imm.buffers);
+    c->imm.buffers = lgl_buffer_table_ref(with->imm.buffers);
 }
 
 lgl_context *lgl_context_for_ws(enum lgl_winsys ws, void *display, void *key, lgl_lookup_fn lookup,

@@ -64,7 +64,8 @@ lgl_context *lgl_cur(void);
 lgl_context *lgl_context_for(void *key, void *(*lookup)(void *user, const char *name), void *user);
 void lgl_context_bind(lgl_context *c);
 void lgl_context_destroy(void *key);
-/* c (just created) shares display lists with `with`: the Create
+/* c (just created) shares display lists and buffer objects (litgl's
+ * copies of them) with `with`: the Create
  * interposers (OSMesaCreateContext*, eglCreateContext, glXCreate*Context)
  * call it for a context made with a share context. */
 void lgl_context_share_lists(lgl_context *c, lgl_context *with);

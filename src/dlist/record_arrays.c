@@ -54,12 +54,14 @@ static void record_elements(lgl_context *c, GLenum mode, GLsizei count, GLenum t
         return;
     }
     /* Indices in an element buffer are read from litgl's copy of it. */
+    lgl_buffers_read_begin(c);
     const void *idx = lgl_index_source(c, type, (size_t)count, indices);
     lgl_dl_rec_Begin(c, mode);
     if (idx)
         for (GLsizei k = 0; k < count; k++)
             record_element(c, (GLint)lgl_index_at(type, idx, (size_t)k));
     lgl_dl_rec_End(c);
+    lgl_buffers_read_end(c);
 }
 
 void lgl_dl_rec_DrawElements(lgl_context *c, GLenum mode, GLsizei count, GLenum type, const void *indices)

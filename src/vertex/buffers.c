@@ -1,12 +1,22 @@
 /* Buffer objects as litgl reads them: a CPU copy of each buffer's data,
  * kept in step with glBufferData, glBufferSubData and glMapBuffer writes,
- * and the client arrays and indices that point into them. */
+ * in a table shared by the contexts that share objects; and the client
+ * arrays and indices that point into them. */
+#define _POSIX_C_SOURCE 200809L /* pthread_rwlock_t */
+#include <pthread.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "context.h"
 #include "vertex_internal.h"
+
+struct lgl_buffer_table {
+    pthread_rwlock_t lock;
+    int refs;          /* contexts sharing the table */
+    lgl_buffer *items; /* sorted by name */
+    size_t count, cap;
+};
 
 /* Index of the first item with name >= n. */
 static size_t lower_bound(const lgl_buffer_table *t, GLuint n)
@@ -78,13 +88,62 @@ void lgl_buffer_delete(lgl_buffer_table *t, GLuint name)
     t->count--;
 }
 
-void lgl_buffer_table_free(lgl_buffer_table *t)
+lgl_buffer_table *lgl_buffer_table_new(void)
 {
+    lgl_buffer_table *t = calloc(1, sizeof *t);
+    if (!t)
+        return NULL;
+    if (pthread_rwlock_init(&t->lock, NULL) != 0) {
+        free(t);
+        return NULL;
+    }
+    t->refs = 1;
+    return t;
+}
+
+lgl_buffer_table *lgl_buffer_table_ref(lgl_buffer_table *t)
+{
+    if (t)
+        __atomic_add_fetch(&t->refs, 1, __ATOMIC_ACQ_REL);
+    return t;
+}
+
+void lgl_buffer_table_unref(lgl_buffer_table *t)
+{
+    if (!t || __atomic_sub_fetch(&t->refs, 1, __ATOMIC_ACQ_REL) != 0)
+        return;
     for (size_t i = 0; i < t->count; i++)
         free(t->items[i].data);
     free(t->items);
-    memset(t, 0, sizeof *t);
+    pthread_rwlock_destroy(&t->lock);
+    free(t);
 }
+
+/* How deeply this thread holds its current context's read lock: a list
+ * compiled with GL_COMPILE_AND_EXECUTE, or a multi-draw, reads inside a
+ * read that is already under way.  A thread has one current context, so
+ * one count serves. */
+static _Thread_local int read_depth;
+
+void lgl_buffers_read_begin(lgl_context *c)
+{
+    if (read_depth++ == 0)
+        pthread_rwlock_rdlock(&c->imm.buffers->lock);
+}
+
+void lgl_buffers_read_end(lgl_context *c)
+{
+    if (--read_depth == 0)
+        pthread_rwlock_unlock(&c->imm.buffers->lock);
+}
+
+lgl_buffer_table *lgl_buffers_write_begin(lgl_context *c)
+{
+    pthread_rwlock_wrlock(&c->imm.buffers->lock);
+    return c->imm.buffers;
+}
+
+void lgl_buffers_write_end(lgl_context *c) { pthread_rwlock_unlock(&c->imm.buffers->lock); }
 
 /* The array buffer a client array of the state captured, 0 for litgl's own
  * arrays (immediate mode's) and for client memory. */
@@ -112,7 +171,7 @@ static GLuint captured_buffer(const lgl_state *s, const lgl_client_array *a)
  * GL forbids drawing from it then). */
 static const unsigned char *buffer_bytes(lgl_context *c, GLuint name, uintptr_t off, size_t bytes)
 {
-    lgl_buffer *b = lgl_buffer_find(&c->imm.buffers, name);
+    lgl_buffer *b = lgl_buffer_find(c->imm.buffers, name);
     if (!b || b->mapped || off > b->size || bytes > b->size - off)
         return NULL;
     return b->data + off;
@@ -150,8 +209,10 @@ bool lgl_fetch_source_element(lgl_context *c, const lgl_client_array *a, GLint i
                               float out[4])
 {
     lgl_client_array src;
-    if (i < 0 || !lgl_array_source(c, a, (size_t)i + 1, &src))
-        return false;
-    lgl_fetch_element(&src, i, n, normalized, out);
-    return true;
+    lgl_buffers_read_begin(c);
+    bool ok = i >= 0 && lgl_array_source(c, a, (size_t)i + 1, &src);
+    if (ok)
+        lgl_fetch_element(&src, i, n, normalized, out);
+    lgl_buffers_read_end(c);
+    return ok;
 }

@@ -17,7 +17,7 @@ void lgl_immediate_free(lgl_immediate *im)
     free(im->tex);
     free(im->events);
     lgl_imm_attribs_free(im);
-    lgl_buffer_table_free(&im->buffers);
+    lgl_buffer_table_unref(im->buffers);
     lgl_eval_free(im->eval);
     memset(im, 0, sizeof *im);
 }

@@ -33,10 +33,12 @@ typedef struct lgl_buffer {
     bool map_writes; /* mapped for writing: copied back at glUnmapBuffer */
 } lgl_buffer;
 
-typedef struct lgl_buffer_table {
-    lgl_buffer *items; /* sorted by name */
-    size_t count, cap;
-} lgl_buffer_table;
+/* The buffer objects of one context, or of a group of contexts that share
+ * (the way display-list spaces are shared).  Contexts that share may be
+ * current in different threads, so the table has a lock: a draw reads the
+ * copies under the read lock, the commands that change them take the
+ * write lock (lgl_buffers_read_begin and friends).  Private to buffers.c. */
+typedef struct lgl_buffer_table lgl_buffer_table;
 
 /* Evaluator maps read from the backend (eval.c). */
 typedef struct lgl_eval_maps lgl_eval_maps;
@@ -47,7 +49,8 @@ typedef struct lgl_eval_maps lgl_eval_maps;
  *
  * The context keeps one lgl_immediate and frees it with
  * lgl_immediate_free, so the vertex room's other per-context data lives
- * here too: the buffer objects' copies, the evaluator maps. */
+ * here too: the buffer objects' copies (a reference to a table that may be
+ * shared), the evaluator maps. */
 typedef struct lgl_immediate {
     GLenum mode;
     bool buffering;  /* lit: litgl collects; else calls pass straight through */
@@ -69,7 +72,7 @@ typedef struct lgl_immediate {
     bool secondary_set; /* the backend's current secondary colour is behind */
     lgl_mat_event *events;
     size_t nevents, cap_events;
-    lgl_buffer_table buffers;
+    lgl_buffer_table *buffers;
     lgl_eval_maps *eval;
 } lgl_immediate;
 
@@ -129,6 +132,18 @@ unsigned lgl_index_at(GLenum type, const void *indices, size_t i);
 lgl_buffer *lgl_buffer_find(lgl_buffer_table *t, GLuint name);
 bool lgl_buffer_data(lgl_buffer_table *t, GLuint name, size_t size, const void *data);
 void lgl_buffer_delete(lgl_buffer_table *t, GLuint name);
-void lgl_buffer_table_free(lgl_buffer_table *t);
+/* A new table (NULL when out of memory), another reference to one (a
+ * context made to share), and dropping a reference (the last frees it). */
+lgl_buffer_table *lgl_buffer_table_new(void);
+lgl_buffer_table *lgl_buffer_table_ref(lgl_buffer_table *t);
+void lgl_buffer_table_unref(lgl_buffer_table *t);
+/* The context's table locked for reading while a draw (or a list being
+ * compiled) reads the copies; nested pairs in one thread lock once.  The
+ * write lock around every change of the table; never taken by a thread
+ * that holds the read lock. */
+void lgl_buffers_read_begin(struct lgl_context *c);
+void lgl_buffers_read_end(struct lgl_context *c);
+lgl_buffer_table *lgl_buffers_write_begin(struct lgl_context *c);
+void lgl_buffers_write_end(struct lgl_context *c);
 
 #endif

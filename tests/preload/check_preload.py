@@ -370,6 +370,9 @@ def t_threads(e):
                        what=f"two threads, two {api} contexts, under LD_PRELOAD", timeout=240)
         check("PASS" in out, f"{api}: each thread drew its own picture every time")
         check(stats(err, "threads")["lit_vertices"] > 0, f"{api}: litgl lit them")
+    out, err = run([e.prog("threads"), "--api", "osmesa", "--share-buffers", "--frames", "20"], env=e.preload(),
+                   what="two threads, two OSMesa contexts sharing a buffer object, under LD_PRELOAD", timeout=240)
+    check("PASS" in out, "shared buffer: each thread drew its own picture every time")
 
 
 def tsan_build(e):
@@ -388,11 +391,11 @@ def tsan_build(e):
 def t_threads_tsan(e):
     exe = tsan_build(e)
     supp = os.path.join(e.source, "tests", "preload", "tsan.supp")
-    for api in ("osmesa", "egl"):
-        out, err = run([exe, "--api", api, "--frames", "10"],
+    for api, extra in (("osmesa", []), ("egl", []), ("osmesa", ["--share-buffers"])):
+        out, err = run([exe, "--api", api, "--frames", "10"] + extra,
                        env={"TSAN_OPTIONS": f"halt_on_error=1 exitcode=66 second_deadlock_stack=1 "
                                             f"suppressions={supp}"},
-                       expect_rc=None, timeout=600, what=f"two threads, two {api} contexts, under TSan")
+                       expect_rc=None, timeout=600, what=f"two threads, two {api} contexts {extra}, under TSan")
         check("ThreadSanitizer" not in err, f"{api}: ThreadSanitizer reported nothing")
         check("PASS" in out, f"{api}: each thread drew its own picture every time")
 

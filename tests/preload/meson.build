@@ -112,15 +112,11 @@ foreach name, timeout : preload_tests
   )
 endforeach
 
-# Buffer objects are shared between contexts that share, but litgl's CPU
-# copies of them (src/vertex/buffers.c) are kept per context: a draw from
-# a buffer made in another, sharing context finds no copy and goes to the
-# backend unlit.  Expected to fail until the copies are shared the way
-# display lists are (lgl_context_share_lists is where to hook it); when it
-# passes, meson reports an unexpected pass: drop should_fail.
+# Buffer objects are shared between contexts that share, and so are
+# litgl's CPU copies of them (src/vertex/buffers.c): a draw from a buffer
+# made in another, sharing context is lit like one from its own.
 test('preload-share-buffers', python,
   args: preload_args + program_args + ['--render', litgl_render, 'share-buffers'],
   suite: 'preload',
   timeout: 120,
-  should_fail: true,
 )

@@ -4,13 +4,24 @@
  * of litgl and of this program) it also shows the two never share mutable
  * state.
  *
- *   preload-threads --api osmesa|egl [--iterations N] [--size WxH]
+ *   preload-threads --api osmesa|egl [--frames N] [--size WxH] [--share-buffers]
+ *
+ * --share-buffers (OSMesa): both threads' contexts share objects with a
+ * third one, which made a buffer object holding a sphere; every picture
+ * also has that sphere, which each thread first writes into the shared
+ * buffer again (the same bytes) with glBufferSubData.  The threads then
+ * read and write litgl's one copy of the buffer at the same time: under
+ * ThreadSanitizer this shows the copy is locked (with the lock taken out,
+ * TSan reports the race between glBufferSubData and the lit draw).
  *
  * litgl must be in the process (linked, or LD_PRELOAD): the program asks
  * it for its statistics and fails if litgl lit nothing. */
 #define _GNU_SOURCE
+#define GL_GLEXT_PROTOTYPES 1
 #include <GL/osmesa.h>
+#include <GL/glext.h>
 #include <dlfcn.h>
+#include <math.h>
 #include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -20,6 +31,42 @@
 #include "prog.h"
 
 enum { THREADS = 2 };
+
+/* The buffer object of --share-buffers: a sphere of N x N quads as
+ * triangles, positions that are also the normals. */
+enum { SPHERE_N = 48, SPHERE_VERTICES = SPHERE_N * SPHERE_N * 6 };
+static float sphere[SPHERE_VERTICES * 3];
+
+static void make_sphere(void)
+{
+    static const int corner[6][2] = {{0, 0}, {1, 1}, {1, 0}, {0, 0}, {0, 1}, {1, 1}};
+    int k = 0;
+    for (int i = 0; i < SPHERE_N; i++)
+        for (int j = 0; j < SPHERE_N; j++)
+            for (int c = 0; c < 6; c++, k++) {
+                double t = M_PI * (i + corner[c][0]) / SPHERE_N, p = 2 * M_PI * (j + corner[c][1]) / SPHERE_N;
+                sphere[k * 3 + 0] = (float)(0.4 * sin(t) * cos(p));
+                sphere[k * 3 + 1] = (float)(0.4 * cos(t));
+                sphere[k * 3 + 2] = (float)(0.4 * sin(t) * sin(p));
+            }
+}
+
+/* Rewrite the shared buffer and draw it lit, over the scene just drawn. */
+static void draw_shared_sphere(const lit_gl *gl, GLuint buffer)
+{
+    glBindBuffer(GL_ARRAY_BUFFER, buffer);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof sphere, sphere);
+    gl->Enable(GL_LIGHTING);
+    gl->EnableClientState(GL_VERTEX_ARRAY);
+    gl->EnableClientState(GL_NORMAL_ARRAY);
+    gl->VertexPointer(3, GL_FLOAT, 0, NULL);
+    gl->NormalPointer(GL_FLOAT, 0, NULL);
+    gl->DrawArrays(GL_TRIANGLES, 0, SPHERE_VERTICES);
+    gl->DisableClientState(GL_NORMAL_ARRAY);
+    gl->DisableClientState(GL_VERTEX_ARRAY);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    gl->Disable(GL_LIGHTING);
+}
 
 typedef struct job {
     const char *api;
@@ -31,6 +78,8 @@ typedef struct job {
     int mismatches;
     bool failed;
     pthread_barrier_t *start;
+    OSMesaContext share; /* --share-buffers: the context with the buffer */
+    GLuint buffer;
 } job;
 
 typedef struct binding {
@@ -45,7 +94,7 @@ static bool bind_context(job *j, binding *b)
     memset(b, 0, sizeof *b);
     if (strcmp(j->api, "osmesa") == 0) {
         b->buffer = malloc((size_t)j->width * (size_t)j->height * 4);
-        b->osmesa = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+        b->osmesa = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, j->share);
         return b->buffer && b->osmesa && OSMesaMakeCurrent(b->osmesa, b->buffer, GL_UNSIGNED_BYTE, j->width, j->height);
     }
     return egl_setup_context(j->egl, j->es, EGL_NO_CONTEXT, j->width, j->height, &b->egl_ctx, &b->egl_surface) &&
@@ -80,6 +129,8 @@ static void *run(void *arg)
     size_t bytes = (size_t)j->width * (size_t)j->height * 4;
     for (int i = 0; i < j->iterations && !j->failed; i++) {
         lit_scene_draw(&gl, j->width, j->height, j->variant);
+        if (j->buffer)
+            draw_shared_sphere(&gl, j->buffer);
         free(j->picture);
         j->picture = prog_read(&gl, j->width, j->height);
         if (!j->picture)
@@ -122,12 +173,32 @@ int main(int argc, char **argv)
     egl_setup es = {0};
     if (strcmp(o.api, "egl") == 0 && !egl_setup_display(&egl, &es))
         return 1;
+    OSMesaContext owner = NULL;
+    unsigned char owner_pixels[4];
+    GLuint buffer = 0;
+    if (o.share_buffers) {
+        if (strcmp(o.api, "osmesa") != 0) {
+            fprintf(stderr, "preload-threads: --share-buffers is for --api osmesa\n");
+            return 2;
+        }
+        make_sphere();
+        owner = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+        if (!owner || !OSMesaMakeCurrent(owner, owner_pixels, GL_UNSIGNED_BYTE, 1, 1)) {
+            fprintf(stderr, "FAIL: cannot make the buffer's OSMesa context current\n");
+            return 1;
+        }
+        glGenBuffers(1, &buffer);
+        glBindBuffer(GL_ARRAY_BUFFER, buffer);
+        glBufferData(GL_ARRAY_BUFFER, sizeof sphere, sphere, GL_DYNAMIC_DRAW);
+        glBindBuffer(GL_ARRAY_BUFFER, 0);
+        OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
+    }
 
     /* Alone first: the picture each thread must keep drawing. */
     job jobs[THREADS];
     for (int t = 0; t < THREADS; t++) {
         jobs[t] = (job){.api = o.api, .egl = &egl, .es = &es, .width = o.width, .height = o.height,
-                        .variant = t + 1, .iterations = 1};
+                        .variant = t + 1, .iterations = 1, .share = owner, .buffer = buffer};
         run(&jobs[t]);
         if (jobs[t].failed)
             return 1;
@@ -165,6 +236,8 @@ int main(int argc, char **argv)
         free(jobs[t].picture);
     }
     printf("litgl lit %lld vertices in the threads\n", lit);
+    if (owner)
+        OSMesaDestroyContext(owner);
     if (lit <= 0) {
         fprintf(stderr, "FAIL: litgl lit nothing\n");
         status = 1;
