@@ -103,10 +103,14 @@ GLenum lgl_client_attrib_push(lgl_attrib_stacks *a, const lgl_state *s, GLbitfie
     l->color_array = s->color_array;
     l->secondary_array = s->secondary_array;
     memcpy(l->texcoord_array, s->texcoord_array, sizeof l->texcoord_array);
+    l->fog_coord_pointer = s->fog_coord_pointer;
+    l->edge_flag_pointer = s->edge_flag_pointer;
     l->edge_flag_array = s->edge_flag_array;
     l->fog_coord_array = s->fog_coord_array;
     l->index_array = s->index_array;
     l->client_active_texture = s->client_active_texture;
+    l->buffer_binding = s->buffer_binding;
+    l->array_lock = s->array_lock;
     return GL_NO_ERROR;
 }
 
@@ -121,10 +125,14 @@ GLenum lgl_client_attrib_pop(lgl_attrib_stacks *a, lgl_state *s)
         s->color_array = l->color_array;
         s->secondary_array = l->secondary_array;
         memcpy(s->texcoord_array, l->texcoord_array, sizeof l->texcoord_array);
+        s->fog_coord_pointer = l->fog_coord_pointer;
+        s->edge_flag_pointer = l->edge_flag_pointer;
         s->edge_flag_array = l->edge_flag_array;
         s->fog_coord_array = l->fog_coord_array;
         s->index_array = l->index_array;
         s->client_active_texture = l->client_active_texture;
+        s->buffer_binding = l->buffer_binding;
+        s->array_lock = l->array_lock;
     }
     return GL_NO_ERROR;
 }

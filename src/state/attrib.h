@@ -20,12 +20,20 @@ typedef struct lgl_attrib_level {
     GLuint list_base;
 } lgl_attrib_level;
 
+/* GL_CLIENT_VERTEX_ARRAY_BIT as GL 1.5's table 6.8 has it: the arrays,
+ * the client active texture, the array and element buffer bindings and
+ * the buffer each array captured; with EXT_compiled_vertex_array's lock
+ * (its state is in the same group).  The pixel-store group is all the
+ * backend's. */
 typedef struct lgl_client_level {
     GLbitfield mask;
     lgl_client_array vertex_array, normal_array, color_array, secondary_array;
     lgl_client_array texcoord_array[LGL_MAX_TEXTURE_UNITS];
+    lgl_client_array fog_coord_pointer, edge_flag_pointer;
     bool edge_flag_array, fog_coord_array, index_array;
     int client_active_texture;
+    struct lgl_buffer_bindings buffer_binding;
+    struct lgl_array_lock array_lock;
 } lgl_client_level;
 
 typedef struct lgl_attrib_stacks {

@@ -72,7 +72,7 @@ typedef struct lgl_state {
 
     /* glLockArraysEXT (src/api/arrays.c): litgl's emitter unlocks the
      * backend's arrays around the pointers it changes. */
-    struct {
+    struct lgl_array_lock {
         bool locked;
         GLint first;
         GLsizei count;
@@ -82,7 +82,7 @@ typedef struct lgl_state {
      * GL_ELEMENT_ARRAY_BUFFER bindings, and the array buffer each
      * gl*Pointer call captured (its pointer is then an offset into that
      * buffer).  All of it is client vertex-array state (glPushClientAttrib). */
-    struct {
+    struct lgl_buffer_bindings {
         GLuint array, element;
         GLuint vertex, normal, color, secondary, fog_coord, edge_flag;
         GLuint texcoord[LGL_MAX_TEXTURE_UNITS];
