@@ -70,7 +70,7 @@ void lgl_h_glBindProgramARB(GLenum target, GLuint program)
     lgl_context *c = lgl_cur();
     if (!lgl_api_outside_begin(c))
         return;
+    /* The backend keeps the binding: litgl's two-sided draws ask it (a
+     * refused or deleted name is not bound). */
     c->gl.BindProgramARB(target, program);
-    if (target == GL_VERTEX_PROGRAM_ARB)
-        c->st.vertex_program_binding = program;
 }

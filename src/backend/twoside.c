@@ -53,10 +53,76 @@ static int program_text(char *out, size_t cap, int units, bool fog_from_coord)
     return n > 0 && (size_t)n < cap ? n : -1;
 }
 
-static bool have_entry_points(const lgl_gl_table *gl)
+/* The queries come from the backend the way every command outside the
+ * table does (lgl_context_proc). */
+static void resolve_queries(lgl_context *c)
 {
+    lgl_twoside *t = &c->twoside;
+    if (t->resolved)
+        return;
+    t->resolved = true;
+    *(void **)&t->GetProgramiv = lgl_context_proc(c, "glGetProgramivARB");
+    *(void **)&t->GetVertexAttribiv = lgl_context_proc(c, "glGetVertexAttribivARB");
+    *(void **)&t->GetVertexAttribPointerv = lgl_context_proc(c, "glGetVertexAttribPointervARB");
+    *(void **)&t->VertexAttribIPointer = lgl_context_proc(c, "glVertexAttribIPointer");
+}
+
+static bool have_entry_points(lgl_context *c)
+{
+    const lgl_gl_table *gl = &c->gl;
+    resolve_queries(c);
+    const lgl_twoside *t = &c->twoside;
     return gl->GenProgramsARB && gl->ProgramStringARB && gl->BindProgramARB && gl->VertexAttribPointerARB &&
-           gl->EnableVertexAttribArrayARB && gl->DisableVertexAttribArrayARB;
+           gl->EnableVertexAttribArrayARB && gl->DisableVertexAttribArrayARB && gl->IsEnabled && gl->BindBuffer &&
+           t->GetProgramiv && t->GetVertexAttribiv && t->GetVertexAttribPointerv;
+}
+
+/* The vertex program the backend has bound (the program's binding: a
+ * name litgl saw bound may have been refused or deleted since). */
+static GLuint bound_program(const lgl_twoside *t)
+{
+    GLint name = 0;
+    t->GetProgramiv(GL_VERTEX_PROGRAM_ARB, GL_PROGRAM_BINDING_ARB, &name);
+    return (GLuint)name;
+}
+
+/* A generic attribute array as the program set it. */
+typedef struct attrib_array {
+    GLint enabled, size, stride, type, normalized, buffer, integer;
+    void *pointer;
+} attrib_array;
+
+static void save_attrib(const lgl_twoside *t, GLuint index, attrib_array *a)
+{
+    *a = (attrib_array){0};
+    t->GetVertexAttribiv(index, GL_VERTEX_ATTRIB_ARRAY_ENABLED_ARB, &a->enabled);
+    t->GetVertexAttribiv(index, GL_VERTEX_ATTRIB_ARRAY_SIZE_ARB, &a->size);
+    t->GetVertexAttribiv(index, GL_VERTEX_ATTRIB_ARRAY_STRIDE_ARB, &a->stride);
+    t->GetVertexAttribiv(index, GL_VERTEX_ATTRIB_ARRAY_TYPE_ARB, &a->type);
+    t->GetVertexAttribiv(index, GL_VERTEX_ATTRIB_ARRAY_NORMALIZED_ARB, &a->normalized);
+    t->GetVertexAttribiv(index, GL_VERTEX_ATTRIB_ARRAY_BUFFER_BINDING_ARB, &a->buffer);
+    if (t->VertexAttribIPointer)
+        t->GetVertexAttribiv(index, GL_VERTEX_ATTRIB_ARRAY_INTEGER, &a->integer);
+    t->GetVertexAttribPointerv(index, GL_VERTEX_ATTRIB_ARRAY_POINTER_ARB, &a->pointer);
+}
+
+/* The emitter has GL_ARRAY_BUFFER at 0 during the draw; an array from a
+ * buffer object is set back with that buffer bound, then 0 again. */
+static void restore_attrib(const lgl_gl_table *gl, const lgl_twoside *t, GLuint index, const attrib_array *a)
+{
+    if (a->buffer)
+        gl->BindBuffer(GL_ARRAY_BUFFER, (GLuint)a->buffer);
+    if (a->integer)
+        t->VertexAttribIPointer(index, a->size, (GLenum)a->type, a->stride, a->pointer);
+    else
+        gl->VertexAttribPointerARB(index, a->size, (GLenum)a->type, (GLboolean)a->normalized, a->stride,
+                                   a->pointer);
+    if (a->buffer)
+        gl->BindBuffer(GL_ARRAY_BUFFER, 0);
+    if (a->enabled)
+        gl->EnableVertexAttribArrayARB(index);
+    else
+        gl->DisableVertexAttribArrayARB(index);
 }
 
 /* The program for this fog source, compiled on first use; 0 if the
@@ -65,7 +131,7 @@ static GLuint program_for(lgl_context *c, bool fog_from_coord)
 {
     lgl_twoside *t = &c->twoside;
     const lgl_gl_table *gl = &c->gl;
-    if (t->failed || !have_entry_points(gl))
+    if (t->failed || !have_entry_points(c))
         return 0;
     GLuint *prog = &t->program[fog_from_coord];
     if (*prog)
@@ -78,6 +144,7 @@ static GLuint program_for(lgl_context *c, bool fog_from_coord)
     }
     /* Leave no error behind for the program to find. */
     GLenum pending = gl->GetError();
+    GLuint theirs = bound_program(t);
     gl->GenProgramsARB(1, prog);
     gl->BindProgramARB(GL_VERTEX_PROGRAM_ARB, *prog);
     gl->ProgramStringARB(GL_VERTEX_PROGRAM_ARB, GL_PROGRAM_FORMAT_ASCII_ARB, len, text);
@@ -85,7 +152,7 @@ static GLuint program_for(lgl_context *c, bool fog_from_coord)
         t->failed = true;
         *prog = 0;
     }
-    gl->BindProgramARB(GL_VERTEX_PROGRAM_ARB, c->st.vertex_program_binding);
+    gl->BindProgramARB(GL_VERTEX_PROGRAM_ARB, theirs);
     if (pending != GL_NO_ERROR)
         lgl_state_error(&c->st, pending);
     return *prog;
@@ -110,9 +177,17 @@ bool lgl_twoside_program_draw(lgl_context *c, const lgl_emit_call *e, void (*dra
     GLuint prog = program_for(c, fog_src == GL_FOG_COORD);
     if (!prog)
         return false;
+    const lgl_twoside *t = &c->twoside;
+    GLuint theirs = bound_program(t);
+    GLboolean two_side = gl->IsEnabled(GL_VERTEX_PROGRAM_TWO_SIDE_ARB);
+    attrib_array saved[2];
+    save_attrib(t, ATTRIB_BACK, &saved[0]);
+    if (e->front_sec)
+        save_attrib(t, ATTRIB_BACK_SECONDARY, &saved[1]);
     gl->BindProgramARB(GL_VERTEX_PROGRAM_ARB, prog);
     gl->Enable(GL_VERTEX_PROGRAM_ARB);
-    gl->Enable(GL_VERTEX_PROGRAM_TWO_SIDE_ARB);
+    if (!two_side)
+        gl->Enable(GL_VERTEX_PROGRAM_TWO_SIDE_ARB);
     gl->ColorPointer(4, GL_FLOAT, 0, e->front);
     gl->VertexAttribPointerARB(ATTRIB_BACK, 4, GL_FLOAT, GL_FALSE, 0, e->back);
     gl->EnableVertexAttribArrayARB(ATTRIB_BACK);
@@ -123,10 +198,11 @@ bool lgl_twoside_program_draw(lgl_context *c, const lgl_emit_call *e, void (*dra
     }
     draw(gl, e);
     if (e->front_sec)
-        gl->DisableVertexAttribArrayARB(ATTRIB_BACK_SECONDARY);
-    gl->DisableVertexAttribArrayARB(ATTRIB_BACK);
-    gl->Disable(GL_VERTEX_PROGRAM_TWO_SIDE_ARB);
-    gl->Disable(GL_VERTEX_PROGRAM_ARB);
-    gl->BindProgramARB(GL_VERTEX_PROGRAM_ARB, s->vertex_program_binding);
+        restore_attrib(gl, t, ATTRIB_BACK_SECONDARY, &saved[1]);
+    restore_attrib(gl, t, ATTRIB_BACK, &saved[0]);
+    if (!two_side)
+        gl->Disable(GL_VERTEX_PROGRAM_TWO_SIDE_ARB);
+    gl->Disable(GL_VERTEX_PROGRAM_ARB); /* litgl lights only with it off */
+    gl->BindProgramARB(GL_VERTEX_PROGRAM_ARB, theirs);
     return true;
 }

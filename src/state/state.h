@@ -68,7 +68,6 @@ typedef struct lgl_state {
     lgl_limits limits;
     uint64_t lighting_serial; /* bumped whenever anything in env changes */
     unsigned texgen[LGL_MAX_TEXTURE_UNITS]; /* GL_TEXTURE_GEN_S..Q enables, bits 0..3 */
-    GLuint vertex_program_binding;          /* glBindProgramARB(GL_VERTEX_PROGRAM_ARB) */
 
     /* glLockArraysEXT (src/api/arrays.c): litgl's emitter unlocks the
      * backend's arrays around the pointers it changes. */
