@@ -13,6 +13,16 @@ enum { T_VIEWPORT = 64 };
 int t_failures;
 GLint t_precision;
 
+void t_lit_view(void)
+{
+    glMatrixMode(GL_PROJECTION);
+    glOrtho(-2, 2, -2, 2, -20, 20);
+    glMatrixMode(GL_MODELVIEW);
+    glTranslatef(0, 0, -5);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+}
+
 void t_set4(float d[4], float a, float b, float c, float e)
 {
     d[0] = a;

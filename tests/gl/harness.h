@@ -108,6 +108,10 @@ extern GLint t_precision;
 /* Lit vertices reported by litgl so far. */
 long long t_lit_vertices(void);
 
+/* The view the attribute tests draw the unit sphere in (orthographic,
+ * modelview 5 units back) with lighting and GL_LIGHT0 on. */
+void t_lit_view(void);
+
 /* d = (a, b, c, e). */
 void t_set4(float d[4], float a, float b, float c, float e);
 

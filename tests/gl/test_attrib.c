@@ -26,12 +26,7 @@ static void draw_sphere(void)
 
 static void base_state(void)
 {
-    glMatrixMode(GL_PROJECTION);
-    glOrtho(-2, 2, -2, 2, -20, 20);
-    glMatrixMode(GL_MODELVIEW);
-    glTranslatef(0, 0, -5);
-    glEnable(GL_LIGHTING);
-    glEnable(GL_LIGHT0);
+    t_lit_view();
     GLfloat d[4] = {0.9f, 0.6f, 0.3f, 1};
     glLightfv(GL_LIGHT0, GL_DIFFUSE, d);
 }

@@ -100,12 +100,7 @@ static void read_answers(answers *a)
 static void s_client_buffers(void *u)
 {
     answers *a = u;
-    glMatrixMode(GL_PROJECTION);
-    glOrtho(-2, 2, -2, 2, -20, 20);
-    glMatrixMode(GL_MODELVIEW);
-    glTranslatef(0, 0, -5);
-    glEnable(GL_LIGHTING);
-    glEnable(GL_LIGHT0);
+    t_lit_view();
     glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, 0);
     GLuint b[4];
     glGenBuffers(4, b);

@@ -101,12 +101,7 @@ static void program_state(void)
 static void s_twoside(void *u)
 {
     snapshot *before_after = u; /* [0] before, [1] after, [2] after the program was deleted */
-    glMatrixMode(GL_PROJECTION);
-    glOrtho(-2, 2, -2, 2, -20, 20);
-    glMatrixMode(GL_MODELVIEW);
-    glTranslatef(0, 0, -5);
-    glEnable(GL_LIGHTING);
-    glEnable(GL_LIGHT0);
+    t_lit_view();
     glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, 1);
     GLfloat back[4] = {0.1f, 0.9f, 0.2f, 1}, spec[4] = {1, 1, 1, 1};
     glMaterialfv(GL_BACK, GL_DIFFUSE, back);
