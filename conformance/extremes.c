@@ -241,15 +241,13 @@ static int build_rows(row *rows)
         set4(l->position, (float)(i % 3) - 1, (float)(i % 2), 1, i % 2 ? 1.0f : 0.0f);
     }
     r = &rows[n++];
-    base(r, "huge opposite light colours (3e38, -3e38)", "the exact sum (0 here), never Inf - Inf = NaN");
+    base(r, "huge opposite light colours (3e38, -3e38)", "the exact sum: the two cancel, the scene ambient beside them stays; never Inf - Inf = NaN");
     set4(r->c.st.light[0].diffuse, 3e38f, 3e38f, 3e38f, 1);
     r->c.st.light[1].on = true;
     set4(r->c.st.light[1].position, 1, 1, 1, 0);
     set4(r->c.st.light[1].diffuse, -3e38f, -3e38f, -3e38f, 1);
     set4(r->c.st.light[1].specular, 1, 1, 1, 1);
     set4(r->c.st.light[1].ambient, 0, 0, 0, 1);
-    r->known_bug = "litgl's double path drops the finite terms (the scene ambient, 0.04) when two saturated "
-                   "terms cancel: 10.2 levels off; float is right";
     r = &rows[n++];
     base(r, "specular factor beyond float (normal length 3, shininess 128)",
          "the limit: a huge positive term saturates the channel to 1");
@@ -293,8 +291,6 @@ static int build_rows(row *rows)
         set4(r->c.mesh.pos, -0.82f, -0.33f, 0.25f, 1);
         r->c.mesh.nrm[0] = 1.44f, r->c.mesh.nrm[1] = 1.36f, r->c.mesh.nrm[2] = 0.87f;
         r->c.minimal_calls = true;
-        r->known_bug = "litgl's float path drops the term (0 x Inf) where the true product saturates; double is "
-                       "right; Mesa happens to give 1 (sweep seed 792)";
     }
     r = &rows[n++];
     base(r, "denormal colours and positions", "results as the equation, ~0 terms");

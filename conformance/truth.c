@@ -134,6 +134,16 @@ static double term(double att, double r)
     return isnan(t) ? 0 : t;
 }
 
+/* *sum += t with the rounding error gathered in *lost (Neumaier): terms of
+ * 1e38 that cancel exactly leave the small terms beside them intact. */
+static void add_exact(double *sum, double *lost, double t)
+{
+    double r = *sum + t;
+    if (isfinite(r)) /* an infinite sum has nothing to recover */
+        *lost += fabs(*sum) >= fabs(t) ? (*sum - r) + t : (t - r) + *sum;
+    *sum = r;
+}
+
 typedef struct vert {
     double V[4]; /* eye position, w >= 0 */
     bool V_ok;
@@ -231,10 +241,13 @@ static void light_face(const cf_state *s, int face, const vert *vx, const float 
     face_mat m;
     material_of(s, face, col, &m);
     double sign = face ? -1 : 1, n[3] = {sign * vx->n[0], sign * vx->n[1], sign * vx->n[2]};
-    double sum[3], spec[3] = {0, 0, 0};
+    double sum[3] = {0, 0, 0}, spec[3] = {0, 0, 0};
+    double sum_lost[3] = {0, 0, 0}, spec_lost[3] = {0, 0, 0}; /* compensated sums (add_exact) */
     double big[3] = {0, 0, 0}, neg[3] = {0, 0, 0}; /* largest |term|, largest negative one */
-    for (int c = 0; c < 3; c++)
-        sum[c] = term(1, m.e[c]) + term(1, m.a[c] * fin(s->scene_ambient[c]));
+    for (int c = 0; c < 3; c++) {
+        add_exact(&sum[c], &sum_lost[c], term(1, m.e[c]));
+        add_exact(&sum[c], &sum_lost[c], term(1, m.a[c] * fin(s->scene_ambient[c])));
+    }
     bool cm_back = s->color_material && s->cm_face == GL_BACK && s->cm_mode != GL_EMISSION && s->two_side;
     if (cm_back)
         *departs |= CF_DEP_CM_BACK;
@@ -285,8 +298,9 @@ static void light_face(const cf_state *s, int face, const vert *vx, const float 
             double t[3] = {term(g.att, g.spot * (m.a[c] * fin(l->ambient[c]))),
                            term(g.att, g.spot * diffuse * (m.d[c] * fin(l->diffuse[c]))),
                            term(g.att, g.spot * specular * (m.s[c] * fin(l->specular[c])))};
-            sum[c] += t[0] + t[1];
-            spec[c] += t[2];
+            add_exact(&sum[c], &sum_lost[c], t[0]);
+            add_exact(&sum[c], &sum_lost[c], t[1]);
+            add_exact(&spec[c], &spec_lost[c], t[2]);
             for (int k = 0; k < 3; k++) {
                 big[c] = fmax(big[c], fabs(t[k]));
                 neg[c] = fmax(neg[c], -t[k]);
@@ -300,6 +314,10 @@ static void light_face(const cf_state *s, int face, const vert *vx, const float 
         if (big[c] > 1e6 && neg[c] > 0)
             *margin = 0;
     for (int c = 0; c < 3; c++) {
+        if (isfinite(sum[c]))
+            sum[c] += sum_lost[c];
+        if (isfinite(spec[c]))
+            spec[c] += spec_lost[c];
         if (s->separate_specular) {
             prim[c] = clamp01(sum[c]);
             sec[c] = clamp01(spec[c]);

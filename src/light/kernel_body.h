@@ -26,7 +26,8 @@
  *   attenuation from k0, k1, k2, the cone whenever there is one, pow always,
  *   per-vertex half vectors, every term through light_term (NaN -> 0,
  *   +-Inf -> +-BIG), directions normalized after dividing by their largest
- *   component.  It holds the extremes rows of lighting.md and is what the
+ *   component, att x spot x (n.H)^s as one exp2 of summed logarithms (no
+ *   partial product leaves the range), compensated sums.  It holds the extremes rows of lighting.md and is what the
  *   specialisations are tested against (lgl_light_batch_isa, general).
  *
  * The result of a lane never depends on its neighbours (the general path
@@ -226,24 +227,44 @@ LGL_INLINE void KN(exp2)(const V y[PW], V out[PW])
     }
 }
 
+/* One vector (the general path). */
+LGL_INLINE V KN(log2_general)(V x)
+{
+    V in[PW] = {x}, out[PW];
+    KN(log2)(in, out);
+    return out[0];
+}
+LGL_INLINE V KN(exp2_general)(V y)
+{
+    V in[PW] = {y}, out[PW];
+    KN(exp2)(in, out);
+    return out[0];
+}
+
 #else /* float */
 
+/* The float precision's polynomials; the fast precision's fast path has
+ * its own of lower degree, its general path uses these. */
+static const float KN(log2_q_full)[] = {-0.14275973432823494f, 0.23265257880774415f, -0.24927182207952067f,
+                                         0.28728888237577427f, -0.3602251824607826f, 0.48091670800016945f,
+                                         -0.7213529313629773f, 1.4426949948930465f};
+static const float KN(exp2_p_full)[] = {0.0013390863364616103f, 0.009676031918324871f, 0.05550357114219194f,
+                                         0.24022107485308267f, 0.6931471880262287f, 1.0000000754548972f};
 #if PREC_FAST
-static const float KN(log2_q)[] = {0.2502878469610105f, -0.3896752237917979f, 0.48573784244262197f,
+static const float KN(log2_q_fast)[] = {0.2502878469610105f, -0.3896752237917979f, 0.48573784244262197f,
                                     -0.7206292158599132f, 1.4426404642832154f};
-static const float KN(exp2_p)[] = {0.009666368515388303f, 0.05592197584225635f, 0.24022349038020302f,
+static const float KN(exp2_p_fast)[] = {0.009666368515388303f, 0.05592197584225635f, 0.24022349038020302f,
                                     0.693121045203427f, 1.0f};
+#define LOG2_Q log2_q_fast
+#define EXP2_P exp2_p_fast
 #else
-static const float KN(log2_q)[] = {-0.14275973432823494f, 0.23265257880774415f, -0.24927182207952067f,
-                                    0.28728888237577427f, -0.3602251824607826f, 0.48091670800016945f,
-                                    -0.7213529313629773f, 1.4426949948930465f};
-static const float KN(exp2_p)[] = {0.0013390863364616103f, 0.009676031918324871f, 0.05550357114219194f,
-                                    0.24022107485308267f, 0.6931471880262287f, 1.0000000754548972f};
+#define LOG2_Q log2_q_full
+#define EXP2_P exp2_p_full
 #endif
-#define LOG2_TERMS ((int)(sizeof KN(log2_q) / sizeof KN(log2_q)[0]))
-#define EXP2_TERMS ((int)(sizeof KN(exp2_p) / sizeof KN(exp2_p)[0]))
+#define TERMS(table) ((int)(sizeof KN(table) / sizeof KN(table)[0]))
 
-LGL_INLINE void KN(log2)(const V x[PW], V r[PW])
+/* log2 with the polynomial Q = q[0..nq) (highest degree first). */
+LGL_INLINE void KN(log2_poly)(const V x[PW], V r[PW], const float *poly, int nq)
 {
     V t[PW], q[PW], ef[PW];
     EACH {
@@ -257,10 +278,10 @@ LGL_INLINE void KN(log2)(const V x[PW], V r[PW])
         e = e - big;
         t[k] = m - C(1);
         ef[k] = __builtin_convertvector(e, V);
-        q[k] = VS(KN(log2_q)[0]);
+        q[k] = VS(poly[0]);
     }
-    UNROLLED for (int i = 1; i < LOG2_TERMS; i++)
-        EACH q[k] = q[k] * t[k] + C(KN(log2_q)[i]);
+    UNROLLED for (int i = 1; i < nq; i++)
+        EACH q[k] = q[k] * t[k] + C(poly[i]);
     EACH {
         V y = ef[k] + t[k] * q[k];
         y = v_sel(x[k] == C(0), VS(-INFINITY), y);
@@ -269,7 +290,8 @@ LGL_INLINE void KN(log2)(const V x[PW], V r[PW])
     }
 }
 
-LGL_INLINE void KN(exp2)(const V y[PW], V out[PW])
+/* exp2 with the polynomial p[0..np) (highest degree first). */
+LGL_INLINE void KN(exp2_poly)(const V y[PW], V out[PW], const float *poly, int np)
 {
     V f[PW], p[PW];
     VI n[PW];
@@ -278,10 +300,10 @@ LGL_INLINE void KN(exp2)(const V y[PW], V out[PW])
         V r = (yc + C(12582912.0f)) - C(12582912.0f); /* 1.5 x 2^23: round to an integer */
         f[k] = yc - r;
         n[k] = __builtin_convertvector(r, VI);
-        p[k] = VS(KN(exp2_p)[0]);
+        p[k] = VS(poly[0]);
     }
-    UNROLLED for (int i = 1; i < EXP2_TERMS; i++)
-        EACH p[k] = p[k] * f[k] + C(KN(exp2_p)[i]);
+    UNROLLED for (int i = 1; i < np; i++)
+        EACH p[k] = p[k] * f[k] + C(poly[i]);
     EACH {
         VI n1 = n[k] >> 1, n2 = n[k] - n1; /* each in [-80, 64]: 2^n1, 2^n2 are normal */
         V s1 = (V)((n1 + 127) << 23), s2 = (V)((n2 + 127) << 23);
@@ -289,9 +311,28 @@ LGL_INLINE void KN(exp2)(const V y[PW], V out[PW])
     }
 }
 
-#undef LOG2_TERMS
-#undef EXP2_TERMS
-#endif
+/* The precision's own: the fast path's pow. */
+LGL_INLINE void KN(log2)(const V x[PW], V r[PW]) { KN(log2_poly)(x, r, KN(LOG2_Q), TERMS(LOG2_Q)); }
+LGL_INLINE void KN(exp2)(const V y[PW], V r[PW]) { KN(exp2_poly)(y, r, KN(EXP2_P), TERMS(EXP2_P)); }
+
+/* One vector, with the float precision's polynomials (the general path). */
+LGL_INLINE V KN(log2_general)(V x)
+{
+    V in[PW] = {x}, out[PW];
+    KN(log2_poly)(in, out, KN(log2_q_full), TERMS(log2_q_full));
+    return out[0];
+}
+LGL_INLINE V KN(exp2_general)(V y)
+{
+    V in[PW] = {y}, out[PW];
+    KN(exp2_poly)(in, out, KN(exp2_p_full), TERMS(exp2_p_full));
+    return out[0];
+}
+
+#undef LOG2_Q
+#undef EXP2_P
+#undef TERMS
+#endif /* float */
 
 /* max(x,0)^e for x >= 0 (or NaN, +Inf), PW vectors at once; e == 0 gives
  * 1, also for x = 0 (IEEE pow).  e is uniform across the lanes. */
@@ -331,15 +372,6 @@ LGL_INLINE void KN(pow_n)(const V x[PW], REAL e, V r[PW])
         EACH base[k] = base[k] * base[k];
     }
     EACH r[k] = acc[k];
-}
-
-/* One vector, always through log and exp (the general path). */
-LGL_INLINE V KN(pow)(V x, REAL e)
-{
-    V in[PW], out[PW];
-    EACH in[k] = x;
-    KN(pow_log_exp)(in, e, out);
-    return out[0];
 }
 
 #if PREC_FAST && !REAL_DOUBLE
@@ -467,18 +499,31 @@ static void KN(store_face)(const struct lgl_plan_private *pp, int face, const st
 
 /* ---- the general path: one vector, every light, nothing skipped ---------- */
 
+/* One face's sums, each with the carry of its compensated summation. */
 struct KN(gface) {
     V sum[3], spec[3];
+    V sum_carry[3], spec_carry[3];
 };
+
+/* *sum += t, the rounding error kept in *carry (Neumaier): a finite term
+ * beside two huge ones that cancel (light colours 3e38 and -3e38, each
+ * term clamped to +-BIG) survives. */
+LGL_INLINE void KN(accumulate)(V *sum, V *carry, V t)
+{
+    V s = *sum + t;
+    *carry += v_sel(KN(vabs)(*sum) >= KN(vabs)(t), (*sum - s) + t, (t - s) + *sum);
+    *sum = s;
+}
 
 static void KN(general_face_begin)(const PR *p, const PFT *f, const V col[4], struct KN(gface) *g)
 {
     for (int c = 0; c < 3; c++) {
-        g->spec[c] = VS(0);
+        g->spec[c] = g->spec_carry[c] = g->sum_carry[c] = VS(0);
         V e = (f->cm & LGL_CMP_EMISSION) ? KN(light_term)(VS(1), col[c]) : VS(f->emission[c]);
         V a = (f->cm & LGL_CMP_AMBIENT) ? KN(light_term)(VS(1), col[c] * C(p->scene_ambient[c]))
                                         : VS(f->scene[c]);
-        g->sum[c] = e + a;
+        g->sum[c] = e;
+        KN(accumulate)(&g->sum[c], &g->sum_carry[c], a);
     }
 }
 
@@ -548,7 +593,7 @@ static void KN(general_vector)(const struct lgl_plan_private *pp, const struct K
 
     for (int l = 0; l < pp->light_count; l++) {
         const PLT *pl = &p->light[l];
-        V lx, ly, lz, att;
+        V lx, ly, lz, att, la;
         VI lok;
         if (pl->bits & LGL_PLAN_LIGHT_POSITIONAL) {
             /* L = normalize(P.xyz V.w - V.xyz P.w), d = |D| / (P.w V.w) */
@@ -566,18 +611,26 @@ static void KN(general_vector)(const struct lgl_plan_private *pp, const struct K
             V den = C(pl->k[0]) + lin + quad;
             V inv = C(1) / v_sel(den == C(0), VS(1), den);
             att = v_sel(den == C(0), VS(INFINITY), inv);
+            la = -KN(log2_general)(den); /* +Inf for den = 0, NaN for NaN */
         } else {
             lx = VS(pl->direction[0]), ly = VS(pl->direction[1]), lz = VS(pl->direction[2]);
             lok = eok | ~eok;
             att = VS(1);
+            la = VS(0);
         }
-        V spot = VS(1);
+        /* The factors of a term multiply as a sum of logarithms where one
+         * may leave the range while the product does not: spot^128 below
+         * it and (n.H)^128 of a long normal above.  ls = log2 spot, la =
+         * log2 att, as = att x spot. */
+        V ls = VS(0), as = att;
         if (pl->bits & LGL_PLAN_LIGHT_SPOT) {
             V c = -(lx * C(pl->spot_direction[0]) + ly * C(pl->spot_direction[1]) +
                     lz * C(pl->spot_direction[2]));
             VI inside = lok & (c >= C(pl->spot_cos));
-            V pw = KN(pow)(v_max(c, VS(0)), pl->spot_exponent);
-            spot = v_sel(inside, pw, VS(0));
+            if (pl->spot_exponent != C(0)) /* else spot 1 inside, also at c = 0 */
+                ls = C(pl->spot_exponent) * KN(log2_general)(v_max(c, VS(0)));
+            ls = v_sel(inside, ls, VS(-INFINITY));
+            as = KN(exp2_general)(la + ls);
         }
         V ndl = nx * lx + ny * ly + nz * lz;
         V hx = lx + ex, hy = ly + ey, hz = lz + ez;
@@ -585,26 +638,37 @@ static void KN(general_vector)(const struct lgl_plan_private *pp, const struct K
         V ndh = nx * hx + ny * hy + nz * hz;
         for (int face = 0; face < faces; face++) {
             const PFT *f = &p->face[face];
+            struct KN(gface) *gf = &g[face];
             REAL sign = face == 0 ? C(1) : C(-1); /* the back colour uses -n */
             V dl = C(sign) * ndl;
-            V diffuse = spot * v_max(dl, VS(0));
+            V diffuse = as * v_max(dl, VS(0));
             for (int c = 0; c < 3; c++) {
-                g[face].sum[c] += KN(light_term)(
-                    att, spot * KN(coefficient)(pl, f, face, LGL_TERM_AMBIENT, LGL_CMP_AMBIENT, col, c));
-                g[face].sum[c] += KN(light_term)(
-                    att, diffuse * KN(coefficient)(pl, f, face, LGL_TERM_DIFFUSE, LGL_CMP_DIFFUSE, col, c));
+                V ka = KN(coefficient)(pl, f, face, LGL_TERM_AMBIENT, LGL_CMP_AMBIENT, col, c);
+                V kd = KN(coefficient)(pl, f, face, LGL_TERM_DIFFUSE, LGL_CMP_DIFFUSE, col, c);
+                KN(accumulate)(&gf->sum[c], &gf->sum_carry[c], KN(light_term)(as, ka));
+                KN(accumulate)(&gf->sum[c], &gf->sum_carry[c], KN(light_term)(diffuse, kd));
             }
             unsigned spec_bit = face == 0 ? LGL_PLAN_LIGHT_SPECULAR_FRONT : LGL_PLAN_LIGHT_SPECULAR_BACK;
             if (!(pl->bits & spec_bit))
                 continue; /* NaN/Inf shininess, or every specular product 0 */
             VI lit = (dl > C(0)) & hok;
-            V pw = KN(pow)(v_max(C(sign) * ndh, VS(0)), f->shininess);
-            V factor = spot * v_sel(lit, pw, VS(0));
-            for (int c = 0; c < 3; c++)
-                g[face].spec[c] += KN(light_term)(
-                    att, factor * KN(coefficient)(pl, f, face, LGL_TERM_SPECULAR, LGL_CMP_SPECULAR, col, c));
+            V factor = as; /* shininess 0: max(n.H, 0)^0 = 1 */
+            if (f->shininess != C(0)) {
+                V lh = C(f->shininess) * KN(log2_general)(v_max(C(sign) * ndh, VS(0)));
+                factor = KN(exp2_general)(la + ls + lh);
+            }
+            factor = v_sel(lit, factor, VS(0));
+            for (int c = 0; c < 3; c++) {
+                V ks = KN(coefficient)(pl, f, face, LGL_TERM_SPECULAR, LGL_CMP_SPECULAR, col, c);
+                KN(accumulate)(&gf->spec[c], &gf->spec_carry[c], KN(light_term)(factor, ks));
+            }
         }
     }
+    for (int face = 0; face < faces; face++)
+        for (int c = 0; c < 3; c++) {
+            g[face].sum[c] += g[face].sum_carry[c];
+            g[face].spec[c] += g[face].spec_carry[c];
+        }
 }
 
 /* ---- the fast path -------------------------------------------------------- */

@@ -6,6 +6,7 @@
  * a decision documented in README.md, is marked [policy].  The float kernel
  * (kernel.c) computes the same thing and must agree with it everywhere.
  */
+#include <float.h>
 #include <string.h>
 
 #include "light_internal.h"
@@ -158,11 +159,14 @@ static bool light_geometry(const lgl_light_params *l, const struct eye_vertex *v
     return true;
 }
 
-/* att = 1/(k0 + k1 d + k2 d^2), 1 for a directional light. */
-static double attenuation(const lgl_light_params *l, const struct light_geometry *g)
+/* log2 att = -log2(k0 + k1 d + k2 d^2), 0 for a directional light.  The
+ * factors of a term are multiplied as a sum of their logarithms (see
+ * light_term), so att itself never under- or overflows: a far light's
+ * tiny att still meets a huge specular factor. */
+static double attenuation_log2(const lgl_light_params *l, const struct light_geometry *g)
 {
     if (!g->positional)
-        return 1.0;
+        return 0.0;
     const double *k = l->attenuation;
     if (!isfinite(k[0]) || !isfinite(k[1]) || !isfinite(k[2]))
         return NAN; /* [policy] NaN/Inf coefficient: all the light's terms 0 */
@@ -171,59 +175,79 @@ static double attenuation(const lgl_light_params *l, const struct light_geometry
     double d = g->d;
     double linear = k[1] == 0.0 ? 0.0 : k[1] * d;
     double quadratic = k[2] == 0.0 ? 0.0 : (k[2] * d) * d;
-    double den = k[0] + linear + quadratic;
-    if (den == 0.0)
-        return INFINITY; /* [policy] saturate (see light_term) */
-    return 1.0 / den;
+    /* [policy] den = 0: att = +Inf, "saturate" (see light_term) */
+    return -log2(k[0] + linear + quadratic);
 }
 
-/* spot_i of lighting.md. */
-static double spot_factor(const lgl_light_params *l, const struct direction *L)
+/* log2 of x^e for x >= 0: -Inf for x = 0 (the factor is exactly 0), and
+ * [policy] 0 for e = 0 whatever x is, as IEEE pow(0, 0) = 1. */
+static double power_log2(double x, double e)
+{
+    return e == 0.0 ? 0.0 : e * log2(x);
+}
+
+/* log2 spot_i of lighting.md (-Inf: spot_i = 0). */
+static double spot_log2(const lgl_light_params *l, const struct direction *L)
 {
     if (l->spot_cutoff == 180.0)
-        return 1.0; /* no cone */
+        return 0.0; /* no cone */
     if (!isfinite(l->spot_cutoff) || !isfinite(l->spot_exponent))
-        return 0.0; /* [policy] NaN/Inf parameter: the light's terms are 0 */
+        return -INFINITY; /* [policy] NaN/Inf parameter: the light's terms are 0 */
     struct direction s = direction_of(l->spot_direction);
     /* [policy] A zero spot direction, or an undefined L (light at the
      * vertex), leaves the angle undefined: outside every cone. */
     if (!s.ok || !L->ok)
-        return 0.0;
+        return -INFINITY;
     double c = -dot3(L->v, s.v);
     if (c < lgl_spot_cos(l->spot_cutoff))
-        return 0.0;
-    return pow(fmax(c, 0.0), l->spot_exponent); /* [policy] pow(0, 0) = 1 */
+        return -INFINITY;
+    return power_log2(fmax(c, 0.0), l->spot_exponent);
 }
 
-/* f_i * max(n.H, 0)^shininess. */
-static double specular_factor(const double n[3], const struct direction *L,
-                              const struct direction *E, double shininess)
+/* log2 of f_i * max(n.H, 0)^shininess (-Inf: the factor is 0). */
+static double specular_factor_log2(const double n[3], const struct direction *L, const struct direction *E,
+                                   double shininess)
 {
     if (!L->ok || !(dot3(n, L->v) > 0.0))
-        return 0.0; /* f_i = 0: diffuse squashes specular */
+        return -INFINITY; /* f_i = 0: diffuse squashes specular */
     if (!E->ok || !isfinite(shininess))
-        return 0.0; /* [policy] undefined E; NaN/Inf shininess */
+        return -INFINITY; /* [policy] undefined E; NaN/Inf shininess */
     double sum[3] = {L->v[0] + E->v[0], L->v[1] + E->v[1], L->v[2] + E->v[2]};
     struct direction H = direction_of(sum);
     if (!H.ok)
-        return 0.0; /* [policy] H = 0 (L exactly opposite E): specular 0 */
+        return -INFINITY; /* [policy] H = 0 (L exactly opposite E): specular 0 */
     /* [policy] max(x,0)^0 = 1 as IEEE pow, so with shininess 0 the factor
      * is f_i itself (Mesa computes (n.L)^(n.L) there). */
-    return pow(fmax(dot3(n, H.v), 0.0), shininess);
+    return power_log2(fmax(dot3(n, H.v), 0.0), shininess);
 }
 
-/* One term att x r, where r = spot x factor x (material x light colour).
- * [policy] A zero r stays 0, even for att = +Inf; NaN anywhere (an undefined
- * factor) drops the term; att = +Inf ("saturate") or an overflow gives
- * +-LGL_LIGHT_BIG with the sign of r, which the final clamp makes 1 or 0. */
-static double light_term(double att, double r)
+/* One term att x spot x factor x colour, given log2(att x spot x factor)
+ * (the factors' logarithms summed, so that no partial product leaves
+ * double's range: (n.H)^128 of a long normal overflows while spot^128
+ * underflows, and their product is an ordinary number).
+ * [policy] A zero factor (log -Inf) or colour stays 0, even for att = +Inf
+ * (+Inf - Inf is NaN here: 0 too); NaN drops the term; att = +Inf
+ * ("saturate") or an overflow gives +-LGL_LIGHT_BIG with the sign of the
+ * colour, which the final clamp makes 1 or 0. */
+static double light_term(double factor_log2, double colour)
 {
-    if (r == 0.0 || isnan(r) || isnan(att))
+    if (colour == 0.0 || isnan(factor_log2) || factor_log2 == -INFINITY)
         return 0.0;
-    double t = att * r;
-    if (isnan(t))
-        return 0.0; /* att = 0 times an overflowed r */
+    double f = exp2(factor_log2);
+    double t = f * colour;
+    if (!(f >= DBL_MIN && f <= DBL_MAX)) /* the factor alone is beyond double */
+        t = copysign(exp2(factor_log2 + log2(fabs(colour))), colour);
     return fmin(fmax(t, -LGL_LIGHT_BIG), LGL_LIGHT_BIG);
+}
+
+/* sum += t, keeping in *carry what the rounding of the sum loses (Neumaier's
+ * compensated summation): a finite term beside two huge ones that cancel
+ * (light colours 3e38 and -3e38, each term clamped to +-BIG) survives. */
+static void accumulate(double *sum, double *carry, double t)
+{
+    double s = *sum + t;
+    *carry += fabs(*sum) >= fabs(t) ? (*sum - s) + t : (t - s) + *sum;
+    *sum = s;
 }
 
 /* ---- One face ---------------------------------------------------------- */
@@ -258,9 +282,13 @@ static void light_face(const lgl_env *env, int face, const struct eye_vertex *vx
     double scene_ambient[4];
     copy_sanitised(scene_ambient, env->scene_ambient);
 
-    double sum[3], specular_sum[3] = {0.0, 0.0, 0.0};
-    for (int c = 0; c < 3; c++)
-        sum[c] = light_term(1.0, m.emission[c]) + light_term(1.0, m.ambient[c] * scene_ambient[c]);
+    /* [c]: the sums and their carries (accumulate) */
+    double sum[3] = {0.0, 0.0, 0.0}, carry[3] = {0.0, 0.0, 0.0};
+    double specular_sum[3] = {0.0, 0.0, 0.0}, specular_carry[3] = {0.0, 0.0, 0.0};
+    for (int c = 0; c < 3; c++) {
+        accumulate(&sum[c], &carry[c], light_term(0.0, m.emission[c]));
+        accumulate(&sum[c], &carry[c], light_term(0.0, m.ambient[c] * scene_ambient[c]));
+    }
 
     for (int i = 0; i < LGL_MAX_LIGHTS; i++) {
         const lgl_light_params *l = &env->light[i];
@@ -271,18 +299,22 @@ static void light_face(const lgl_env *env, int face, const struct eye_vertex *vx
         copy_sanitised(la, l->ambient);
         copy_sanitised(ld, l->diffuse);
         copy_sanitised(ls, l->specular);
-        double att = attenuation(l, &g);
-        double spot = spot_factor(l, &g.L);
+        /* log2 of att x spot, then of each term's whole factor */
+        double att_spot = attenuation_log2(l, &g) + spot_log2(l, &g.L);
         double diffuse = g.L.ok ? fmax(dot3(n, g.L.v), 0.0) : 0.0;
-        double specular = specular_factor(n, &g.L, &vx->E, m.shininess);
+        double diffuse_log2 = att_spot + log2(diffuse);
+        double specular_log2 = att_spot + specular_factor_log2(n, &g.L, &vx->E, m.shininess);
         for (int c = 0; c < 3; c++) {
-            sum[c] += light_term(att, spot * (m.ambient[c] * la[c]));
-            sum[c] += light_term(att, spot * diffuse * (m.diffuse[c] * ld[c]));
-            specular_sum[c] += light_term(att, spot * specular * (m.specular[c] * ls[c]));
+            accumulate(&sum[c], &carry[c], light_term(att_spot, m.ambient[c] * la[c]));
+            accumulate(&sum[c], &carry[c], light_term(diffuse_log2, m.diffuse[c] * ld[c]));
+            accumulate(&specular_sum[c], &specular_carry[c],
+                       light_term(specular_log2, m.specular[c] * ls[c]));
         }
     }
 
     for (int c = 0; c < 3; c++) {
+        sum[c] += carry[c];
+        specular_sum[c] += specular_carry[c];
         if (env->separate_specular) {
             primary[c] = lgl_clamp01(sum[c]);
             secondary[c] = lgl_clamp01(specular_sum[c]);

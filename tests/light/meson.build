@@ -9,6 +9,7 @@ light_tests = [
   'test_plan',
   'test_isa',
   'test_fast',
+  'test_range',
 ]
 
 foreach t : light_tests
