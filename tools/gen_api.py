@@ -68,6 +68,10 @@ EXTRA_COMMANDS = [
     "glVertexAttribPointerARB",
     "glEnableVertexAttribArrayARB",
     "glDisableVertexAttribArrayARB",
+    # buffer writes litgl's copies of buffer objects must follow (GL 3.0, 3.1)
+    "glMapBufferRange",
+    "glFlushMappedBufferRange",
+    "glCopyBufferSubData",
 ]
 
 # Debian's gl.h declares these with an array parameter, "const GLfloat m[16]",

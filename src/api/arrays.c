@@ -248,9 +248,11 @@ static bool valid_index_type(GLenum type)
 }
 
 /* A lit draw reads litgl's copies of buffer objects, which a context
- * sharing them may change from another thread meanwhile. */
+ * sharing them may change from another thread meanwhile; first they are
+ * read back if the program may write them where litgl cannot see. */
 static void locked_draw_arrays(lgl_context *c, GLenum mode, GLint first, GLsizei count)
 {
+    lgl_buffers_refresh(c, false);
     lgl_buffers_read_begin(c);
     lgl_vertex_draw_arrays(c, mode, first, count);
     lgl_buffers_read_end(c);
@@ -258,6 +260,7 @@ static void locked_draw_arrays(lgl_context *c, GLenum mode, GLint first, GLsizei
 
 static void locked_draw_elements(lgl_context *c, GLenum mode, GLsizei count, GLenum type, const void *indices)
 {
+    lgl_buffers_refresh(c, true);
     lgl_buffers_read_begin(c);
     lgl_vertex_draw_elements(c, mode, count, type, indices);
     lgl_buffers_read_end(c);

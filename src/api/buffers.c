@@ -75,6 +75,8 @@ void lgl_h_glBindBuffer(GLenum target, GLuint buffer)
     GLuint *b = tracked_binding(&c->st, target);
     if (b)
         *b = buffer;
+    else if (buffer)
+        lgl_buffers_note_target(target); /* the GL itself may write it */
     LGL_FORWARD(c, BindBuffer, target, buffer);
 }
 
@@ -161,6 +163,16 @@ void lgl_h_glBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, cons
     lgl_buffers_write_end(c);
 }
 
+/* Map bookkeeping (write lock held): the copy is not read while mapped,
+ * and a mapping for writing is read back at glUnmapBuffer. */
+static void note_mapping(lgl_buffer *b, void *p, size_t offset, size_t length, bool writes, bool whole)
+{
+    b->mapped = p;
+    b->map_writes = writes;
+    b->map_offset = whole ? 0 : offset;
+    b->map_length = whole ? b->size : length;
+}
+
 void *lgl_h_glMapBuffer(GLenum target, GLenum access)
 {
     lgl_context *c = lgl_cur();
@@ -169,12 +181,41 @@ void *lgl_h_glMapBuffer(GLenum target, GLenum access)
     void *p = c->gl.MapBuffer ? c->gl.MapBuffer(target, access) : NULL;
     GLuint name = bound_buffer(c, target);
     lgl_buffer *b = lgl_buffer_find(lgl_buffers_write_begin(c), name);
-    if (p && b) {
-        b->mapped = p;
-        b->map_writes = access != GL_READ_ONLY;
-    }
+    if (p && b)
+        note_mapping(b, p, 0, b->size, access != GL_READ_ONLY, true);
     lgl_buffers_write_end(c);
     return p;
+}
+
+/* GL 3.0: the backend judges the range and the access bits; a mapping it
+ * gives is of [offset, offset + length) of the buffer bound to target. */
+void *lgl_h_glMapBufferRange(GLenum target, GLintptr offset, GLsizeiptr length, GLbitfield access)
+{
+    lgl_context *c = lgl_cur();
+    if (!lgl_api_outside_begin(c))
+        return NULL;
+    void *p = c->gl.MapBufferRange ? c->gl.MapBufferRange(target, offset, length, access) : NULL;
+    GLuint name = bound_buffer(c, target);
+    lgl_buffer_table *t = lgl_buffers_write_begin(c);
+    lgl_buffer *b = lgl_buffer_find(t, name);
+    if (p && b && offset >= 0 && length >= 0 && (size_t)offset <= b->size &&
+        (size_t)length <= b->size - (size_t)offset)
+        note_mapping(b, p, (size_t)offset, (size_t)length, (access & GL_MAP_WRITE_BIT) != 0,
+                     (access & GL_MAP_INVALIDATE_BUFFER_BIT) != 0);
+    else if (p && b) /* a range the copy does not have: litgl keeps none */
+        lgl_buffer_delete(t, name);
+    lgl_buffers_write_end(c);
+    return p;
+}
+
+/* Flushed bytes are read back with the rest of the mapped range at
+ * glUnmapBuffer (the bytes not flushed are undefined in GL: the backend's
+ * are the ones it draws). */
+void lgl_h_glFlushMappedBufferRange(GLenum target, GLintptr offset, GLsizeiptr length)
+{
+    lgl_context *c = lgl_cur();
+    if (lgl_api_outside_begin(c))
+        LGL_FORWARD(c, FlushMappedBufferRange, target, offset, length);
 }
 
 /* What the program wrote through the mapping becomes litgl's copy: read
@@ -188,13 +229,41 @@ GLboolean lgl_h_glUnmapBuffer(GLenum target)
     GLuint name = bound_buffer(c, target);
     lgl_buffer *b = lgl_buffer_find(lgl_buffers_write_begin(c), name);
     bool write_back = b && b->mapped && b->map_writes;
+    size_t off = b ? b->map_offset : 0, len = b ? b->map_length : 0;
     if (write_back && !c->gl.GetBufferSubData)
-        memcpy(b->data, b->mapped, b->size);
+        memcpy(b->data + off, b->mapped, len);
     if (b)
         b->mapped = NULL;
     GLboolean ok = c->gl.UnmapBuffer ? c->gl.UnmapBuffer(target) : GL_FALSE;
-    if (write_back && c->gl.GetBufferSubData)
-        c->gl.GetBufferSubData(target, 0, (GLsizeiptr)b->size, b->data);
+    if (write_back && c->gl.GetBufferSubData && len > 0)
+        c->gl.GetBufferSubData(target, (GLintptr)off, (GLsizeiptr)len, b->data + off);
     lgl_buffers_write_end(c);
     return ok;
+}
+
+/* GL 3.1.  The backend judges the copy; litgl then reads the written
+ * range back, right whether the copy was made or refused. */
+void lgl_h_glCopyBufferSubData(GLenum read_target, GLenum write_target, GLintptr read_offset,
+                               GLintptr write_offset, GLsizeiptr size)
+{
+    lgl_context *c = lgl_cur();
+    if (!lgl_api_outside_begin(c) || !c->gl.CopyBufferSubData)
+        return;
+    GLuint name = bound_buffer(c, write_target);
+    lgl_buffer_table *t = lgl_buffers_write_begin(c);
+    c->gl.CopyBufferSubData(read_target, write_target, read_offset, write_offset, size);
+    lgl_buffer *b = lgl_buffer_find(t, name);
+    if (b && !b->mapped && c->gl.GetBufferSubData && write_offset >= 0 && size > 0 &&
+        (size_t)write_offset <= b->size && (size_t)size <= b->size - (size_t)write_offset) {
+        /* A refused copy (a bad range, a mapped source) leaves an error
+         * for the program; the read back must add none. */
+        GLenum pending = c->gl.GetError ? c->gl.GetError() : GL_NO_ERROR;
+        c->gl.GetBufferSubData(write_target, write_offset, size, b->data + write_offset);
+        if (c->gl.GetError)
+            while (c->gl.GetError() != GL_NO_ERROR) {
+            }
+        if (pending != GL_NO_ERROR)
+            lgl_state_error(&c->st, pending);
+    }
+    lgl_buffers_write_end(c);
 }

@@ -4,6 +4,7 @@
  * arrays and indices that point into them. */
 #define _POSIX_C_SOURCE 200809L /* pthread_rwlock_t */
 #include <pthread.h>
+#include <stdatomic.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -74,6 +75,7 @@ bool lgl_buffer_data(lgl_buffer_table *t, GLuint name, size_t size, const void *
     b->size = size;
     b->mapped = NULL; /* glBufferData releases a mapping */
     b->map_writes = false;
+    b->map_offset = b->map_length = 0;
     return true;
 }
 
@@ -144,6 +146,105 @@ lgl_buffer_table *lgl_buffers_write_begin(lgl_context *c)
 }
 
 void lgl_buffers_write_end(lgl_context *c) { pthread_rwlock_unlock(&c->imm.buffers->lock); }
+
+/* ---- writes litgl cannot follow ---- */
+
+static atomic_bool untracked_writes;
+
+/* Parts of the names of the commands that write a buffer object's data
+ * and that litgl does not export (GL 3.0 to 4.6 and their EXT/ARB forms). */
+static const char *const untracked_commands[] = {
+    "BufferStorage", "NamedBuffer", "ClearBufferData", "ClearBufferSubData", "NamedCopyBufferSubData",
+    "CopyNamedBufferSubData", "InvalidateBuffer", "BeginTransformFeedback", "BindBufferBase",
+    "BindBufferRange", "BindBuffersBase", "BindBuffersRange", "DispatchCompute", "QueryBufferObject",
+};
+
+void lgl_buffers_note_command(const char *name)
+{
+    if (!name || atomic_load_explicit(&untracked_writes, memory_order_relaxed))
+        return;
+    for (size_t k = 0; k < sizeof untracked_commands / sizeof untracked_commands[0]; k++)
+        if (strstr(name, untracked_commands[k])) {
+            atomic_store(&untracked_writes, true);
+            return;
+        }
+}
+
+void lgl_buffers_note_target(GLenum target)
+{
+    switch (target) {
+    case GL_PIXEL_PACK_BUFFER:
+    case GL_TRANSFORM_FEEDBACK_BUFFER:
+    case GL_SHADER_STORAGE_BUFFER:
+    case GL_ATOMIC_COUNTER_BUFFER:
+    case GL_QUERY_BUFFER:
+        atomic_store(&untracked_writes, true);
+        break;
+    default:
+        break;
+    }
+}
+
+/* Buffer `name` read back whole from the backend through GL_ARRAY_BUFFER
+ * (write lock held).  A buffer the backend has mapped loses its copy: it
+ * cannot be drawn from until it is unmapped, and is read again then. */
+static void refresh_one(lgl_context *c, lgl_buffer_table *t, GLuint name)
+{
+    const lgl_gl_table *gl = &c->gl;
+    GLint size = 0, mapped = GL_FALSE;
+    gl->BindBuffer(GL_ARRAY_BUFFER, name);
+    gl->GetBufferParameteriv(GL_ARRAY_BUFFER, GL_BUFFER_SIZE, &size);
+    gl->GetBufferParameteriv(GL_ARRAY_BUFFER, GL_BUFFER_MAPPED, &mapped);
+    lgl_buffer *b = lgl_buffer_find(t, name);
+    if (mapped) {
+        if (b && !b->mapped)
+            lgl_buffer_delete(t, name);
+        return;
+    }
+    if (size < 0)
+        return;
+    if (!b || b->size != (size_t)size) {
+        if (!lgl_buffer_data(t, name, (size_t)size, NULL))
+            return;
+        b = lgl_buffer_find(t, name);
+    }
+    if (size > 0)
+        gl->GetBufferSubData(GL_ARRAY_BUFFER, 0, size, b->data);
+}
+
+void lgl_buffers_refresh(lgl_context *c, bool elements)
+{
+    if (!atomic_load_explicit(&untracked_writes, memory_order_relaxed))
+        return;
+    const lgl_gl_table *gl = &c->gl;
+    if (!gl->BindBuffer || !gl->GetBufferParameteriv || !gl->GetBufferSubData || !gl->GetError)
+        return;
+    const lgl_state *s = &c->st;
+    GLuint names[4] = {s->vertex_array.enabled ? s->buffer_binding.vertex : 0,
+                       s->normal_array.enabled ? s->buffer_binding.normal : 0,
+                       s->color_array.enabled ? s->buffer_binding.color : 0,
+                       elements ? s->buffer_binding.element : 0};
+    /* The queries must leave the program's pending error as it was. */
+    GLenum pending = gl->GetError();
+    lgl_buffer_table *t = lgl_buffers_write_begin(c);
+    bool any = false;
+    for (int k = 0; k < 4; k++) {
+        bool seen = false;
+        for (int j = 0; j < k; j++)
+            seen |= names[j] == names[k];
+        if (names[k] && !seen) {
+            refresh_one(c, t, names[k]);
+            any = true;
+        }
+    }
+    lgl_buffers_write_end(c);
+    if (any)
+        gl->BindBuffer(GL_ARRAY_BUFFER, s->buffer_binding.array);
+    while (gl->GetError() != GL_NO_ERROR) {
+    }
+    if (pending != GL_NO_ERROR)
+        lgl_state_error(&c->st, pending);
+}
 
 /* The array buffer a client array of the state captured, 0 for litgl's own
  * arrays (immediate mode's) and for client memory. */

@@ -31,6 +31,9 @@ typedef struct lgl_buffer {
     unsigned char *data;
     void *mapped;    /* the backend's mapping, while mapped */
     bool map_writes; /* mapped for writing: copied back at glUnmapBuffer */
+    /* The mapped bytes [map_offset, map_offset + map_length) (glMapBuffer:
+     * all of them; GL_MAP_INVALIDATE_BUFFER_BIT: all are read back). */
+    size_t map_offset, map_length;
 } lgl_buffer;
 
 /* The buffer objects of one context, or of a group of contexts that share
@@ -145,5 +148,21 @@ void lgl_buffers_read_begin(struct lgl_context *c);
 void lgl_buffers_read_end(struct lgl_context *c);
 lgl_buffer_table *lgl_buffers_write_begin(struct lgl_context *c);
 void lgl_buffers_write_end(struct lgl_context *c);
+
+/* Writes litgl cannot follow.  Its copies follow every write through a
+ * command it handles (glBufferData, glBufferSubData, glMapBuffer,
+ * glMapBufferRange, glCopyBufferSubData).  Others write buffers behind its
+ * back: commands it does not export (glBufferStorage, glClearBufferData,
+ * the named-buffer commands, ...), which a program reaches only by
+ * looking them up, and writes by the GL itself into buffers bound to the
+ * pixel-pack, transform-feedback, shader-storage, atomic-counter or query
+ * targets.  Once a program has looked such a command up or bound such a
+ * target (lgl_buffers_note_command/_target; process-wide, since lookups
+ * have no context), every lit draw first reads the buffers it lights from
+ * back from the backend (lgl_buffers_refresh: the arrays litgl reads, and
+ * the element buffer when `elements`), before taking the read lock. */
+void lgl_buffers_note_command(const char *name);
+void lgl_buffers_note_target(GLenum target);
+void lgl_buffers_refresh(struct lgl_context *c, bool elements);
 
 #endif
