@@ -16,6 +16,11 @@ typedef struct lgl_emit_call {
     GLsizei count;
     GLenum type;          /* DrawElements */
     const void *indices;  /* DrawElements */
+    /* DrawElements: when ranged, start and end are the smallest and largest
+     * index, so the backend draws with glDrawRangeElements and need not scan
+     * the indices again for the vertices to read (litgl has). */
+    bool ranged;
+    GLuint start, end;
     /* Lit colours, RGBA floats indexed like the vertices.  front_sec is set
      * for separate specular; back and back_sec for two-sided lighting. */
     const float *front, *front_sec, *back, *back_sec;

@@ -15,7 +15,9 @@ static bool is_polygon(GLenum mode)
 
 static void draw(const lgl_gl_table *gl, const lgl_emit_call *e)
 {
-    if (e->elements)
+    if (e->elements && e->ranged && gl->DrawRangeElements)
+        gl->DrawRangeElements(e->mode, e->start, e->end, e->count, e->type, e->indices);
+    else if (e->elements)
         gl->DrawElements(e->mode, e->count, e->type, e->indices);
     else
         gl->DrawArrays(e->mode, e->first, e->count);

@@ -190,12 +190,11 @@ void lgl_vertex_draw_elements(lgl_context *c, GLenum mode, GLsizei count, GLenum
         unlit(c, &e);
         return;
     }
-    unsigned lo = UINT32_MAX, hi = 0;
-    for (size_t i = 0; i < (size_t)count; i++) {
-        unsigned v = lgl_index_at(type, idx, i);
-        lo = v < lo ? v : lo;
-        hi = v > hi ? v : hi;
-    }
+    unsigned lo, hi;
+    lgl_index_range(type, idx, (size_t)count, &lo, &hi);
+    e.ranged = true;
+    e.start = lo;
+    e.end = hi;
     lgl_client_array arrays[3];
     lgl_lit_source src;
     if (program_source(c, (size_t)hi + 1, arrays, &src))

@@ -120,3 +120,55 @@ unsigned lgl_index_at(GLenum type, const void *indices, size_t i)
     }
     }
 }
+
+/* The range of a lit glDrawElements: every index is read once, 16 bytes
+ * at a time in vectors (GCC/Clang vector extensions, SSE2 on x86-64), and
+ * the range goes on to the backend, which then need not scan again.  The
+ * loads are memcpy's: GL asks no alignment of client indices. */
+#define INDEX_RANGE(T, LANES)                                                                          \
+    do {                                                                                               \
+        typedef T vec __attribute__((vector_size(16)));                                                \
+        const unsigned char *p = indices;                                                              \
+        size_t i = 0;                                                                                  \
+        T l, h;                                                                                        \
+        memcpy(&l, p, sizeof l);                                                                       \
+        h = l;                                                                                         \
+        if (count >= LANES) {                                                                          \
+            vec vl, vh;                                                                                \
+            memcpy(&vl, p, sizeof vl);                                                                 \
+            vh = vl;                                                                                   \
+            for (i = LANES; i + LANES <= count; i += LANES) {                                          \
+                vec v;                                                                                 \
+                memcpy(&v, p + i * sizeof(T), sizeof v);                                               \
+                vec lt = (vec)(v < vl), gt = (vec)(v > vh);                                            \
+                vl = (v & lt) | (vl & ~lt);                                                            \
+                vh = (v & gt) | (vh & ~gt);                                                            \
+            }                                                                                          \
+            for (int k = 0; k < LANES; k++) {                                                          \
+                l = vl[k] < l ? vl[k] : l;                                                             \
+                h = vh[k] > h ? vh[k] : h;                                                             \
+            }                                                                                          \
+        }                                                                                              \
+        for (; i < count; i++) {                                                                       \
+            T v;                                                                                       \
+            memcpy(&v, p + i * sizeof(T), sizeof v);                                                   \
+            l = v < l ? v : l;                                                                         \
+            h = v > h ? v : h;                                                                         \
+        }                                                                                              \
+        *lo = l;                                                                                       \
+        *hi = h;                                                                                       \
+    } while (0)
+
+void lgl_index_range(GLenum type, const void *indices, size_t count, unsigned *lo, unsigned *hi)
+{
+    if (count == 0) {
+        *lo = 1;
+        *hi = 0;
+    } else if (type == GL_UNSIGNED_BYTE) {
+        INDEX_RANGE(uint8_t, 16);
+    } else if (type == GL_UNSIGNED_SHORT) {
+        INDEX_RANGE(uint16_t, 8);
+    } else {
+        INDEX_RANGE(uint32_t, 4);
+    }
+}

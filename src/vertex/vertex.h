@@ -125,8 +125,10 @@ void lgl_vertex_rect(struct lgl_context *c, float x1, float y1, float x2, float 
 void lgl_vertex_draw_arrays(struct lgl_context *c, GLenum mode, GLint first, GLsizei count);
 void lgl_vertex_draw_elements(struct lgl_context *c, GLenum mode, GLsizei count, GLenum type, const void *indices);
 
-/* Read `count` elements from index array (any GL index type). */
+/* Index i of an index array (any GL index type). */
 unsigned lgl_index_at(GLenum type, const void *indices, size_t i);
+/* The smallest and largest of `count` indices; lo > hi when count is 0. */
+void lgl_index_range(GLenum type, const void *indices, size_t count, unsigned *lo, unsigned *hi);
 
 /* Buffer objects' copies (buffers.c).  lgl_buffer_find: NULL when litgl
  * has no copy of `name`.  lgl_buffer_data replaces the contents (zeros

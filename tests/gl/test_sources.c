@@ -258,8 +258,35 @@ static void s_ext_pointers(void *u)
     glDrawElements(GL_TRIANGLES, (GLsizei)mesh.nindices, GL_UNSIGNED_INT, mesh.idx);
 }
 
+/* The first triangles of the sphere whose indices all fit a byte, as
+ * GL_UNSIGNED_BYTE indices and as GL_UNSIGNED_SHORT indices at an odd
+ * address (GL asks no alignment of client indices; litgl reads them for
+ * the range it lights and hands the backend). */
+static void s_small_indices(void *u)
+{
+    (void)u;
+    su_view();
+    su_color_material();
+    sphere_arrays(true);
+    size_t n = 0;
+    while (n + 3 <= mesh.nindices && mesh.idx[n] < 256 && mesh.idx[n + 1] < 256 && mesh.idx[n + 2] < 256)
+        n += 3;
+    size_t odd = n | 1; /* malloc's block is aligned: an odd offset is not */
+    unsigned char *bytes = malloc(odd + 2 * n);
+    for (size_t k = 0; k < n; k++) {
+        bytes[k] = (unsigned char)mesh.idx[k];
+        unsigned short v = (unsigned short)mesh.idx[k];
+        memcpy(bytes + odd + 2 * k, &v, 2);
+    }
+    glDrawElements(GL_TRIANGLES, (GLsizei)n, GL_UNSIGNED_BYTE, bytes);
+    glTranslatef(0.5f, -0.3f, 0);
+    glDrawElements(GL_TRIANGLES, (GLsizei)n, GL_UNSIGNED_SHORT, bytes + odd);
+    free(bytes);
+}
+
 static void check_draws(void)
 {
+    su_parity("byte indices, unaligned short indices", s_small_indices, NULL);
     su_parity("glDrawRangeElements(+EXT)", s_draw_range, NULL);
     su_parity("glMultiDrawArrays(+EXT), strips", s_multi_draw_arrays, NULL);
     su_parity("glMultiDrawElements(+EXT), strips", s_multi_draw_elements, NULL);
