@@ -111,7 +111,22 @@ typedef struct cf_colors {
  * colour sum (primary + secondary) of vertex i, or -1s if off screen. */
 int cf_render_pixels(const cf_case *c, enum cf_lighter who, int (*rgb)[3]);
 
-/* Render the case in a fresh OSMesa context in feedback mode. */
+/* litgl's renders run in a context kept for the process, each between
+ * attribute pushes and pops so that it starts from GL's defaults; Mesa's
+ * in a fresh context each unless cf_fresh_mesa is false (then in a kept
+ * one too).  cf_fresh_contexts: a fresh context for every render
+ * (--fresh-contexts). */
+extern bool cf_fresh_contexts;
+extern bool cf_fresh_mesa;
+/* A w x h context lit by `who`, current and in GL's defaults, for one
+ * render; cf_render_end after it.  NULL on failure. */
+void *cf_render_begin(enum cf_lighter who, int w, int h);
+void cf_render_end(void *ctx);
+/* Destroy the kept contexts (main, after the command: at exit Mesa may be
+ * torn down already). */
+void cf_render_release(void);
+
+/* Render the case in feedback mode, from GL's default state. */
 int cf_render_colors(const cf_case *c, enum cf_lighter who, cf_colors *out);
 void cf_colors_free(cf_colors *c);
 

@@ -211,7 +211,9 @@ static int build(departure *d)
         "while enabled the tracked material is the current colour (here the default white)",
         "the sweep (minimized from seed 12)");
     point(x, 0, 0, 1);
-    set4(x->c.st.material[0].specular, 0, 0, 0, 1); /* issued explicitly by the case */
+    /* Not the default, so that the reproducer issues it too (a call of
+     * the default value, which litgl's bypass sync makes, does the same). */
+    set4(x->c.st.material[0].specular, 0.1f, 0.1f, 0.1f, 1);
     x->c.st.material[0].shininess = 0;
     x->c.st.color_material = true;
     x->c.st.cm_face = GL_FRONT_AND_BACK;
@@ -286,7 +288,10 @@ static const char *error_name(GLenum e)
 
 static void color_json(const char *key, const double c[4])
 {
-    printf("\"%s\": [%.4f, %.4f, %.4f, %.4f]", key, c[0], c[1], c[2], c[3]);
+    printf("\"%s\": [", key);
+    for (int k = 0; k < 4; k++)
+        printf(isnan(c[k]) ? "%sNaN" : "%s%.4f", k ? ", " : "", c[k]); /* NaN: the vertex was lost */
+    printf("]");
 }
 
 static double error_levels(const double a[4], const double b[4])
@@ -347,7 +352,7 @@ static void run_one(const departure *d)
     double em = error_levels(mesa, spec), ef = error_levels(lf, spec), ed = error_levels(ld, spec);
     printf(", \"renderer\": ");
     cf_json_string(stdout, cf_renderer());
-    printf(", \"api\": false, ");
+    printf(", \"api\": false, \"face\": %d, ", d->face);
     color_json("truth", spec);
     printf(", ");
     color_json("mesa", mesa);

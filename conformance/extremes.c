@@ -541,11 +541,27 @@ static void result_json(const char *key, const result *r)
 
 int cf_cmd_extremes(int argc, char **argv)
 {
-    bool mesa_only = argc > 0 && !strcmp(argv[0], "--mesa-only");
-    bool core_only = argc > 0 && !strcmp(argv[0], "--core-only"); /* light core alone (debugging) */
+    bool mesa_only = false, core_only = false; /* --core-only: the light core alone (debugging) */
+    int every = 1;                              /* --every K: rows 0, K, 2K, ... */
+    for (int i = 0; i < argc; i++) {
+        if (!strcmp(argv[i], "--mesa-only"))
+            mesa_only = true;
+        else if (!strcmp(argv[i], "--core-only"))
+            core_only = true;
+        else if (!strcmp(argv[i], "--every") && i + 1 < argc && atoi(argv[i + 1]) > 0)
+            every = atoi(argv[++i]);
+        else {
+            fprintf(stderr, "litgl-conform extremes: unknown argument %s\n", argv[i]);
+            return 2;
+        }
+    }
+    /* Mesa's answers here are recorded, not compared, and the rows share
+     * their lighting state: one Mesa context serves them all (the answers
+     * are those of fresh contexts, checked by conformance-contexts). */
+    cf_fresh_mesa = false;
     row *rows = calloc(MAX_ROWS, sizeof *rows);
     int n = build_rows(rows);
-    for (int i = 0; i < n; i++) {
+    for (int i = 0; i < n; i += every) {
         row *r = &rows[i];
         result f = {0}, d = {0}, m = {0};
         if (core_only) {

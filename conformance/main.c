@@ -2,11 +2,13 @@
  * command prints one JSON object a line on stdout and "@progress" lines on
  * stderr; conformance/run orchestrates them and writes the report.
  *
+ *   litgl-conform [--fresh-contexts] COMMAND ...   (a new context per render)
+ *
  *   sweep      --seed N --count K [--verbose] [--no-double]
- *   extremes   [--mesa-only]
- *   departures [--repro NAME]
+ *   extremes   [--mesa-only] [--every K]
+ *   departures [--only ID]
  *   scene      --kind teapots|bunny|sphere [--tess N] --out DIR [--size WxH]
- *   compare    A.png B.png DIFF.png   (image statistics through OpenImageIO)
+ *   compare    A.png B.png DIFF.png [--gain G] [A B DIFF [--gain G]]...  (OpenImageIO statistics)
  *
  * Mesa's driver is whatever OSMesa picks: conformance/run starts a second
  * process with GALLIUM_DRIVER=softpipe DRAW_USE_LLVM=0 for softpipe.
@@ -29,10 +31,18 @@ int main(int argc, char **argv)
         {"compare", cf_cmd_compare},
         {"minimize", cf_cmd_minimize},
     };
+    if (argc >= 2 && !strcmp(argv[1], "--fresh-contexts")) {
+        cf_fresh_contexts = true;
+        argc--;
+        argv++;
+    }
     if (argc >= 2)
         for (size_t i = 0; i < sizeof cmds / sizeof cmds[0]; i++)
-            if (!strcmp(argv[1], cmds[i].name))
-                return cmds[i].run(argc - 2, argv + 2);
+            if (!strcmp(argv[1], cmds[i].name)) {
+                int rc = cmds[i].run(argc - 2, argv + 2);
+                cf_render_release();
+                return rc;
+            }
     fprintf(stderr, "usage: litgl-conform sweep|extremes|departures|scene|compare ...\n");
     return 2;
 }

@@ -37,3 +37,12 @@ test('conformance-threshold-trips', python,
   suite: 'conformance',
   timeout: 300,
 )
+
+# litgl-conform keeps its contexts and resets them between renders (render.c):
+# the answers must be those of a fresh context per render.
+test('conformance-contexts', python,
+  args: [files('run'), '--check-contexts', '--build', meson.project_build_root()],
+  depends: [litgl_conform],
+  suite: 'conformance',
+  timeout: 300,
+)

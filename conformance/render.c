@@ -22,6 +22,7 @@ static char renderer[128]; /* GL_RENDERER of the first context */
 typedef struct cf_ctx {
     OSMesaContext osmesa;
     unsigned char *pixels;
+    int w, h;
 } cf_ctx;
 
 void *cf_context_open(int w, int h)
@@ -29,6 +30,8 @@ void *cf_context_open(int w, int h)
     cf_ctx *c = calloc(1, sizeof *c);
     if (!c)
         return NULL;
+    c->w = w;
+    c->h = h;
     c->osmesa = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
     c->pixels = calloc((size_t)w * (size_t)h, 4);
     if (!c->osmesa || !c->pixels || !OSMesaMakeCurrent(c->osmesa, c->pixels, GL_UNSIGNED_BYTE, w, h)) {
@@ -57,6 +60,83 @@ void cf_context_close(void *ctx)
     OSMesaDestroyContext(c->osmesa);
     free(c->pixels);
     free(c);
+}
+
+/* ---- the contexts renders run in ----------------------------------------- */
+
+/* llvmpipe compiles its shaders per context, and that compilation was most
+ * of a render's cost; so a process keeps a context lit by litgl and runs
+ * each of litgl's renders between glPushAttrib(GL_ALL_ATTRIB_BITS) /
+ * glPushClientAttrib and their pops, taken in the context's default state:
+ * each render starts from GL's defaults, as in a fresh context (the
+ * matrices, outside the attribute groups, are loaded by every render).
+ * Mesa's renders get a fresh context each (cf_fresh_mesa): Mesa's answer
+ * where it departs can depend on the calls before (sweep seed 216, colour
+ * material on GL_BACK, differed after a pop), and its shaders are compiled
+ * per lighting state anyway.  A caller may keep Mesa's context too
+ * (kept[1], LITGL_BYPASS set once).  With cf_fresh_contexts every render
+ * gets a new context: the same answers, checked by the meson test
+ * conformance-contexts. */
+bool cf_fresh_contexts, cf_fresh_mesa = true;
+
+static cf_ctx *kept[2]; /* [0] litgl, [1] Mesa */
+
+void cf_render_release(void)
+{
+    for (int k = 0; k < 2; k++) {
+        cf_context_close(kept[k]);
+        kept[k] = NULL;
+    }
+}
+
+static void set_lighter(enum cf_lighter who)
+{
+    static const GLint precision[] = {LITGL_FLOAT, LITGL_DOUBLE, LITGL_FAST};
+    if (who == CF_MESA)
+        litglParameteri(LITGL_BYPASS, GL_TRUE);
+    else
+        litglParameteri(LITGL_PRECISION, precision[who]);
+}
+
+void *cf_render_begin(enum cf_lighter who, int w, int h)
+{
+    if (cf_fresh_contexts || (who == CF_MESA && cf_fresh_mesa)) {
+        cf_ctx *c = cf_context_open(w, h);
+        if (c)
+            set_lighter(who);
+        return c;
+    }
+    int k = who == CF_MESA;
+    if (kept[k] && (kept[k]->w != w || kept[k]->h != h)) {
+        cf_context_close(kept[k]);
+        kept[k] = NULL;
+    }
+    if (!kept[k]) {
+        kept[k] = cf_context_open(w, h);
+        if (!kept[k])
+            return NULL;
+        if (k)
+            litglParameteri(LITGL_BYPASS, GL_TRUE);
+    } else if (!OSMesaMakeCurrent(kept[k]->osmesa, kept[k]->pixels, GL_UNSIGNED_BYTE, kept[k]->w, kept[k]->h)) {
+        return NULL;
+    }
+    if (!k)
+        set_lighter(who);
+    glPushAttrib(GL_ALL_ATTRIB_BITS);
+    glPushClientAttrib(GL_CLIENT_ALL_ATTRIB_BITS);
+    for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; i++)
+        ;
+    return kept[k];
+}
+
+void cf_render_end(void *c)
+{
+    if (c != kept[0] && c != kept[1]) {
+        cf_context_close(c);
+        return;
+    }
+    glPopClientAttrib();
+    glPopAttrib();
 }
 
 unsigned cf_driver_departures(void)
@@ -431,16 +511,11 @@ int cf_render_colors(const cf_case *c, enum cf_lighter who, cf_colors *out)
     out->n = c->mesh.n;
     out->rgba = calloc(out->n + 1, sizeof *out->rgba);
     out->seen = calloc(out->n + 1, sizeof *out->seen);
-    void *ctx = cf_context_open(CF_VIEWPORT, CF_VIEWPORT);
-    if (!ctx || !out->rgba || !out->seen) {
-        cf_context_close(ctx);
+    if (!out->rgba || !out->seen)
         return -1;
-    }
-    static const GLint precision[] = {LITGL_FLOAT, LITGL_DOUBLE, LITGL_FAST};
-    if (who == CF_MESA)
-        litglParameteri(LITGL_BYPASS, GL_TRUE);
-    else
-        litglParameteri(LITGL_PRECISION, precision[who]);
+    cf_ctx *ctx = cf_render_begin(who, CF_VIEWPORT, CF_VIEWPORT);
+    if (!ctx)
+        return -1;
     size_t cap = c->prim == CF_POINTS ? 12 * c->mesh.n + 64 : 2 * (6 * c->mesh.ntri) * 23 + 64;
     GLfloat *fb = malloc(cap * sizeof(GLfloat));
     glFeedbackBuffer((GLsizei)cap, GL_3D_COLOR, fb);
@@ -454,7 +529,7 @@ int cf_render_colors(const cf_case *c, enum cf_lighter who, cf_colors *out)
     }
     parse(c, fb, len, out);
     free(fb);
-    cf_context_close(ctx);
+    cf_render_end(ctx);
     return 0;
 }
 
@@ -473,14 +548,9 @@ int cf_render_pixels(const cf_case *c, enum cf_lighter who, int (*rgb)[3])
 {
     cf_case p = *c;
     p.prim = CF_POINTS;
-    void *ctx = cf_context_open(CF_VIEWPORT, CF_VIEWPORT);
+    cf_ctx *ctx = cf_render_begin(who, CF_VIEWPORT, CF_VIEWPORT);
     if (!ctx)
         return -1;
-    static const GLint precision[] = {LITGL_FLOAT, LITGL_DOUBLE, LITGL_FAST};
-    if (who == CF_MESA)
-        litglParameteri(LITGL_BYPASS, GL_TRUE);
-    else
-        litglParameteri(LITGL_PRECISION, precision[who]);
     glClearColor(0, 0, 0, 0);
     glClear(GL_COLOR_BUFFER_BIT);
     glDisable(GL_DEPTH_TEST);
@@ -510,6 +580,6 @@ int cf_render_pixels(const cf_case *c, enum cf_lighter who, int (*rgb)[3])
                 }
             }
     }
-    cf_context_close(ctx);
+    cf_render_end(ctx);
     return 0;
 }

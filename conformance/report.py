@@ -307,8 +307,26 @@ def write(out, r):
             if os.path.exists(os.path.join(out, rel)):
                 p.append("<figure><img src='%s' alt='%s'><figcaption>%s</figcaption></figure>" % (rel, esc(cap), esc(cap)))
         p.append("</div>")
+    if r.get("timings"):
+        p.append("<h2>Where the time went</h2><p>Per phase: its processes, their summed wall and CPU time, and "
+                 "the span from the first start to the last end (%d processes at a time).</p>" % r.get("jobs", 0))
+        p.append("<table><tr><th>phase</th><th>processes</th><th>wall, summed</th><th>CPU</th><th>span</th></tr>")
+        for t in r["timings"]:
+            p.append("<tr><td>%s</td><td class=n>%d</td><td class=n>%.1f s</td><td class=n>%.1f s</td>"
+                     "<td class=n>%.1f s</td></tr>" % (esc(t["phase"]), t["tasks"], t["wall"], t["cpu"], t["span"]))
+        p.append("</table>")
     p.append("</body></html>")
     path = os.path.join(out, "index.html")
     with open(path, "w") as f:
         f.write("\n".join(p))
     return path
+
+
+def timing_text(r):
+    """Where the run's time went: a row a phase."""
+    rows = r.get("timings", [])
+    lines = ["%-28s %6s %10s %10s %10s" % ("phase", "procs", "wall sum", "cpu sum", "span")]
+    for p in rows:
+        lines.append("%-28s %6d %9.1fs %9.1fs %9.1fs" % (p["phase"], p["tasks"], p["wall"], p["cpu"], p["span"]))
+    lines.append("%-28s %6s %10s %9.1fs %9.1fs" % ("total", "", "", sum(p["cpu"] for p in rows), r["seconds"]))
+    return "\n".join(lines)

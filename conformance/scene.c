@@ -58,13 +58,9 @@ static void parse_triangles(const GLfloat *buf, int len, fb *out)
 
 static int render_feedback(const tc_scene *sc, int w, int h, enum cf_lighter who, fb *out)
 {
-    void *ctx = cf_context_open(w, h);
+    void *ctx = cf_render_begin(who, w, h);
     if (!ctx)
         return -1;
-    if (who == CF_MESA)
-        litglParameteri(LITGL_BYPASS, GL_TRUE);
-    else
-        litglParameteri(LITGL_PRECISION, who == CF_LITGL_DOUBLE ? LITGL_DOUBLE : LITGL_FLOAT);
     size_t cap = sc->mesh.triangle_count * 3 * 23 * (sc->kind == TC_SCENE_TEAPOTS ? 24 : 1) / 3 + 4096;
     GLfloat *buf = malloc(cap * sizeof(GLfloat));
     glFeedbackBuffer((GLsizei)cap, GL_3D_COLOR, buf);
@@ -75,7 +71,7 @@ static int render_feedback(const tc_scene *sc, int w, int h, enum cf_lighter who
         fprintf(stderr, "litgl-conform scene: feedback overflow\n");
     parse_triangles(buf, len < 0 ? 0 : len, out);
     free(buf);
-    cf_context_close(ctx);
+    cf_render_end(ctx);
     return len < 0 ? -1 : 0;
 }
 
@@ -149,13 +145,9 @@ static int compare_fb(fb *a, fb *b, cf_stats *out)
 
 static int render_image(const tc_scene *sc, int w, int h, enum cf_lighter who, const char *path)
 {
-    void *ctx = cf_context_open(w, h);
+    void *ctx = cf_render_begin(who, w, h);
     if (!ctx)
         return -1;
-    if (who == CF_MESA)
-        litglParameteri(LITGL_BYPASS, GL_TRUE);
-    else
-        litglParameteri(LITGL_PRECISION, LITGL_FLOAT);
     tc_scene_render(sc, w, h);
     glFinish();
     tc_image img = {w, h, 4, true, cf_context_pixels(ctx)};
@@ -163,7 +155,7 @@ static int render_image(const tc_scene *sc, int w, int h, enum cf_lighter who, c
     int rc = tc_image_write(path, &img, 0, &err);
     if (rc)
         fprintf(stderr, "litgl-conform scene: %s\n", err.msg);
-    cf_context_close(ctx);
+    cf_render_end(ctx);
     return rc;
 }
 
@@ -243,21 +235,18 @@ int cf_cmd_scene(int argc, char **argv)
     return 0;
 }
 
-/* compare A B DIFF [--gain G]: image statistics over the pixels either
- * image covers (alpha > 0), and OpenImageIO's whole-image comparison. */
-int cf_cmd_compare(int argc, char **argv)
+/* One comparison: image statistics over the pixels either image covers
+ * (alpha > 0), and OpenImageIO's whole-image comparison. */
+static int compare_one(const char *pa, const char *pb, const char *pdiff, float gain)
 {
-    if (argc < 3)
-        return 2;
-    float gain = argc >= 5 && !strcmp(argv[3], "--gain") ? (float)atof(argv[4]) : 16.0f;
     tc_image a, b;
     tc_err err;
-    if (tc_image_read_rgba8(argv[0], &a, &err) || tc_image_read_rgba8(argv[1], &b, &err)) {
+    if (tc_image_read_rgba8(pa, &a, &err) || tc_image_read_rgba8(pb, &b, &err)) {
         fprintf(stderr, "litgl-conform compare: %s\n", err.msg);
         return 1;
     }
     tc_image_stats st;
-    if (tc_image_compare(&a, &b, 3, &st, &err) || tc_image_write_diff(argv[2], &a, &b, 3, gain, &err)) {
+    if (tc_image_compare(&a, &b, 3, &st, &err) || tc_image_write_diff(pdiff, &a, &b, 3, gain, &err)) {
         fprintf(stderr, "litgl-conform compare: %s\n", err.msg);
         return 1;
     }
@@ -278,14 +267,35 @@ int cf_cmd_compare(int argc, char **argv)
         max = d > max ? d : max;
     }
     printf("{\"kind\": \"compare\", \"a\": ");
-    cf_json_string(stdout, argv[0]);
+    cf_json_string(stdout, pa);
     printf(", \"b\": ");
-    cf_json_string(stdout, argv[1]);
+    cf_json_string(stdout, pb);
     printf(", \"covered\": %zu, \"max\": %d, \"mean\": %.4f, \"within1\": %zu, \"within2\": %zu, "
            "\"oiio_max\": %d, \"oiio_mean\": %.5f, \"oiio_differing\": %zu, \"oiio_beyond_two\": %zu}\n",
            covered, max, covered ? sum / (double)covered : 0.0, within1, within2, st.max_diff, st.mean_diff,
            st.differing, st.beyond_two);
+    fflush(stdout);
     tc_image_free(&a);
     tc_image_free(&b);
     return 0;
+}
+
+/* compare A B DIFF [--gain G] [A B DIFF [--gain G]]...: one JSON line per
+ * comparison, in order (one process loads OpenImageIO once for all). */
+int cf_cmd_compare(int argc, char **argv)
+{
+    if (argc < 3)
+        return 2;
+    int rc = 0;
+    for (int i = 0; i + 2 < argc;) {
+        float gain = 16.0f;
+        const char *a = argv[i], *b = argv[i + 1], *diff = argv[i + 2];
+        i += 3;
+        if (i + 1 < argc && !strcmp(argv[i], "--gain")) {
+            gain = (float)atof(argv[i + 1]);
+            i += 2;
+        }
+        rc |= compare_one(a, b, diff, gain);
+    }
+    return rc;
 }
