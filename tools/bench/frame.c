@@ -10,6 +10,9 @@
 
 #include <math.h>
 #include <pthread.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #include <stdlib.h>
 #include <string.h>
 
@@ -350,8 +353,24 @@ static void overlap(const bench_options *o, bench_csv *csv, bench_results *r, fr
 
 /* ---- the frames --------------------------------------------------------- */
 
+/* llvmpipe bins each frame's triangles into blocks it frees when the frame
+ * is done; glibc then hands the top of its heap back to the kernel, and the
+ * next frame faults it in again page by page -- up to a quarter of a
+ * 1.2 M-vertex frame, falling on whichever mode's allocations happen to sit
+ * below the top of the heap, not on the work a mode does.  The frames are
+ * measured with freed memory kept (no trimming, blocks up to 32 MiB from
+ * the heap), the same for every mode. */
+static void keep_freed_memory(void)
+{
+#ifdef __GLIBC__
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+#endif
+}
+
 int bench_frames(const bench_options *o, bench_csv *csv, bench_results *r)
 {
+    keep_freed_memory();
     scenes s;
     tc_err err;
     int stacks = o->quick ? 24 : 775; /* 2 x 775 x 774 = 1.2 M vertices */
