@@ -118,10 +118,15 @@ HAND_RECORDED = {
 
 # Compiled commands that read pixels through the unpack pixel-store state:
 # the recorder keeps the state with the data, and replay restores it.
+# With a pixel-unpack buffer bound, the recorder reads the data from the
+# buffer (GL dereferences pixel data at compile time), and replay reads
+# the list's copy with no unpack buffer bound.
 UNPACKED = {
     "glTexImage1D", "glTexImage2D", "glTexImage3D",
     "glTexSubImage1D", "glTexSubImage2D", "glTexSubImage3D",
     "glDrawPixels", "glBitmap", "glPolygonStipple",
+    "glCompressedTexImage1D", "glCompressedTexImage2D", "glCompressedTexImage3D",
+    "glCompressedTexSubImage1D", "glCompressedTexSubImage2D", "glCompressedTexSubImage3D",
 }
 
 # What may be called between glBegin and glEnd (OpenGL 2.1, 2.6.3); any
@@ -617,7 +622,8 @@ def emit_dlist_gen_c(api):
  * A record is the command's arguments in a struct, followed by a copy of
  * the data each pointer parameter points at (its size from the registry's
  * len="..."; lgl_dl_compsize() for the COMPSIZE rules).  A pointer whose
- * size is SIZE_MAX (a buffer-object offset) is kept as the pointer.
+ * size is SIZE_MAX is kept as the pointer.  Pixel data in a bound unpack
+ * buffer is read from it while the command is recorded.
  */
 #include <stdint.h>
 #include <string.h>
@@ -647,10 +653,19 @@ static size_t lgl_round8(size_t n) { return (n + 7) & ~(size_t)7; }
         for pos, p in enumerate(c.params):
             if not p.is_pointer():
                 out.append("    lgl_rec.%s = %s;\n" % (p.name, p.name))
+        unpacked = c.name in UNPACKED
+        if unpacked:
+            out.append("    GLuint lgl_pbo = lgl_dl_unpack_buffer(lgl_c);\n")
         for pos, p in ptrs:
             kind, count, args = rows[(c.name, pos)]
             expr = length_expr(c, pos, kind, count, args, element_type(p.ctype))
-            out.append("    size_t lgl_len_%s = %s ? %s : 0;\n" % (p.name, p.name, expr))
+            given = "(%s || lgl_pbo)" % p.name if unpacked else p.name
+            out.append("    size_t lgl_len_%s = %s ? %s : 0;\n" % (p.name, given, expr))
+            if unpacked:
+                out.append("    const void *lgl_src_%s = %s;\n    void *lgl_copy_%s = NULL;\n"
+                           "    if (lgl_pbo && !lgl_dl_unpack_read(lgl_c, lgl_pbo, &lgl_src_%s, lgl_len_%s, &lgl_copy_%s))\n"
+                           "        return;\n    %s = lgl_src_%s;\n"
+                           % ((p.name,) * 8))
             out.append("    lgl_rec.raw_%s = (uintptr_t)%s;\n" % (p.name, p.name))
             out.append("    lgl_rec.off_%s = SIZE_MAX;\n" % p.name)
             out.append("    if (%s && lgl_len_%s != SIZE_MAX) {\n        lgl_rec.off_%s = lgl_total;\n"
@@ -665,6 +680,8 @@ static size_t lgl_round8(size_t n) { return (n + 7) & ~(size_t)7; }
         out.append("    }\n")
         if c.name in UNPACKED:
             out.append("    lgl_dl_rec_unpack(lgl_c, false);\n")
+            for pos, p in ptrs:
+                out.append("    if (lgl_pbo)\n        lgl_dl_unpack_restore(lgl_c, lgl_pbo, lgl_copy_%s);\n" % p.name)
         out.append("}\n\n")
 
     out.append("""void lgl_dl_replay_record(lgl_context *lgl_c, unsigned command, const unsigned char *data)

@@ -106,11 +106,10 @@ static size_t image_bytes(lgl_context *c, long format, long type, long w, long h
 {
     if (w <= 0 || h <= 0 || d <= 0)
         return 0;
-    GLint pbo = 0, row_length = 0, skip_rows = 0, skip_pixels = 0, alignment = 4, image_height = 0, skip_images = 0;
+    /* An unpack buffer is unbound while the command is recorded (the data
+     * is read from it into client memory: lgl_dl_unpack_read). */
+    GLint row_length = 0, skip_rows = 0, skip_pixels = 0, alignment = 4, image_height = 0, skip_images = 0;
     const lgl_gl_table *gl = &c->gl;
-    gl->GetIntegerv(GL_PIXEL_UNPACK_BUFFER_BINDING, &pbo);
-    if (pbo)
-        return SIZE_MAX;
     gl->GetIntegerv(GL_UNPACK_ROW_LENGTH, &row_length);
     gl->GetIntegerv(GL_UNPACK_SKIP_ROWS, &skip_rows);
     gl->GetIntegerv(GL_UNPACK_SKIP_PIXELS, &skip_pixels);

@@ -391,6 +391,59 @@ void lgl_dl_rec_unpack(lgl_context *c, bool push)
         memcpy(p, v, sizeof v);
 }
 
+GLuint lgl_dl_unpack_buffer(lgl_context *c)
+{
+    const lgl_gl_table *gl = &c->gl;
+    if (!gl->BindBuffer || !gl->GetBufferSubData || !gl->GetBufferParameteriv)
+        return 0; /* no buffer objects underneath */
+    /* A backend without pixel buffers refuses the query: that error is
+     * litgl's, an error the program had pending is kept. */
+    GLenum pending = gl->GetError();
+    GLint buffer = 0;
+    gl->GetIntegerv(GL_PIXEL_UNPACK_BUFFER_BINDING, &buffer);
+    while (gl->GetError() != GL_NO_ERROR) {
+    }
+    if (pending != GL_NO_ERROR)
+        lgl_state_error(&c->st, pending);
+    if (buffer)
+        gl->BindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
+    return (GLuint)buffer;
+}
+
+bool lgl_dl_unpack_read(lgl_context *c, GLuint buffer, const void **ptr, size_t bytes, void **copy)
+{
+    const lgl_gl_table *gl = &c->gl;
+    uintptr_t offset = (uintptr_t)*ptr;
+    *copy = NULL;
+    gl->BindBuffer(GL_PIXEL_UNPACK_BUFFER, buffer);
+    GLint size = 0, mapped = GL_FALSE;
+    gl->GetBufferParameteriv(GL_PIXEL_UNPACK_BUFFER, GL_BUFFER_SIZE, &size);
+    gl->GetBufferParameteriv(GL_PIXEL_UNPACK_BUFFER, GL_BUFFER_MAPPED, &mapped);
+    /* GL: reading past the buffer's end, or from a mapped buffer, is
+     * GL_INVALID_OPERATION. */
+    if (mapped || size < 0 || offset > (size_t)size || bytes > (size_t)size - offset) {
+        lgl_state_error(&c->st, GL_INVALID_OPERATION);
+        return false;
+    }
+    if (bytes > 0) {
+        *copy = malloc(bytes);
+        if (!*copy) {
+            lgl_state_error(&c->st, GL_OUT_OF_MEMORY);
+            return false;
+        }
+        gl->GetBufferSubData(GL_PIXEL_UNPACK_BUFFER, (GLintptr)offset, (GLsizeiptr)bytes, *copy);
+    }
+    gl->BindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
+    *ptr = *copy;
+    return true;
+}
+
+void lgl_dl_unpack_restore(lgl_context *c, GLuint buffer, void *copy)
+{
+    free(copy);
+    c->gl.BindBuffer(GL_PIXEL_UNPACK_BUFFER, buffer);
+}
+
 void lgl_dl_rec_error(lgl_context *c, GLenum error)
 {
     unsigned char *p = lgl_dl_append(c, LGL_DL_ERROR, sizeof error);

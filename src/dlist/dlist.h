@@ -58,11 +58,23 @@ enum {
 /* For the generated recorders: room for one record of `bytes` in the list
  * being compiled (8-byte aligned), or NULL (GL_OUT_OF_MEMORY recorded). */
 unsigned char *lgl_dl_append(struct lgl_context *c, unsigned command, size_t bytes);
-/* Bytes a COMPSIZE pointer parameter carries (SIZE_MAX: keep the pointer,
- * it is an offset into a bound buffer object). */
+/* Bytes a COMPSIZE pointer parameter carries (SIZE_MAX: keep the pointer
+ * itself). */
 size_t lgl_dl_compsize(struct lgl_context *c, unsigned command, unsigned param, const long *args);
 /* The pixel-store state around an image command. */
 void lgl_dl_rec_unpack(struct lgl_context *c, bool push);
+/* An image command compiled with a pixel-unpack buffer bound records the
+ * data in the buffer (GL dereferences pixel data at compile time).
+ * lgl_dl_unpack_buffer: the buffer bound (0: none), unbound in the backend
+ * while the command is recorded, so the data's size is that of client
+ * memory.  lgl_dl_unpack_read: *ptr (an offset into buffer) becomes a copy
+ * of the `bytes` there (*copy, freed by lgl_dl_unpack_restore); false, with
+ * the error GL gives and the buffer bound again, when they are not all in
+ * the buffer (the command is then not recorded).  lgl_dl_unpack_restore
+ * binds the buffer again. */
+GLuint lgl_dl_unpack_buffer(struct lgl_context *c);
+bool lgl_dl_unpack_read(struct lgl_context *c, GLuint buffer, const void **ptr, size_t bytes, void **copy);
+void lgl_dl_unpack_restore(struct lgl_context *c, GLuint buffer, void *copy);
 void lgl_dl_rec_error(struct lgl_context *c, GLenum error);
 void lgl_dl_replay_special(struct lgl_context *c, unsigned command, const unsigned char *data);
 
