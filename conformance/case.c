@@ -1,5 +1,6 @@
 /* case.c: the GL defaults of a case, matrices, meshes, and the case's
  * state translated for the light core (lgl_env). */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -175,4 +176,25 @@ const char *cf_enum_name(GLenum e)
     case GL_AMBIENT_AND_DIFFUSE: return "GL_AMBIENT_AND_DIFFUSE";
     default: return "?";
     }
+}
+
+/* P(u, v) = pos + v (k (2u - 1) t1 + k t2) with t1 x t2 = n: bilinear, so
+ * exact as a bicubic; du x dv = 2 v k^2 n, zero on the row v = 0. */
+void cf_pole_patch(const float pos[4], const float n[3], float cp[48])
+{
+    double a[3] = {1, 0, 0};
+    if (fabs(n[0]) > 0.9)
+        a[0] = 0, a[1] = 1;
+    double t1[3] = {a[1] * n[2] - a[2] * n[1], a[2] * n[0] - a[0] * n[2], a[0] * n[1] - a[1] * n[0]};
+    double len = sqrt(t1[0] * t1[0] + t1[1] * t1[1] + t1[2] * t1[2]);
+    for (int k = 0; k < 3; k++)
+        t1[k] /= len;
+    double t2[3] = {n[1] * t1[2] - n[2] * t1[1], n[2] * t1[0] - n[0] * t1[2], n[0] * t1[1] - n[1] * t1[0]};
+    const double k = 0.2;
+    for (int j = 0; j < 4; j++)
+        for (int i = 0; i < 4; i++)
+            for (int c = 0; c < 3; c++) {
+                double v = j / 3.0, u = i / 3.0;
+                cp[12 * j + 3 * i + c] = (float)(pos[c] / pos[3] + v * (k * (2 * u - 1) * t1[c] + k * t2[c]));
+            }
 }

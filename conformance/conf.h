@@ -59,7 +59,11 @@ typedef struct cf_mesh {
 } cf_mesh;
 
 enum cf_path { CF_ELEMENTS, CF_ARRAYS, CF_IMMEDIATE };
-enum cf_prim { CF_TRIANGLES, CF_POINTS };
+/* CF_RASTER: each vertex as glRasterPos (its colour is the raster colour,
+ * fed back by an empty glBitmap); CF_EVAL_POLE: each vertex as the
+ * degenerate corner of a GL_AUTO_NORMAL evaluator patch whose limit
+ * normal is the vertex's normal (cf_pole_patch), evaluated there. */
+enum cf_prim { CF_TRIANGLES, CF_POINTS, CF_RASTER, CF_EVAL_POLE };
 
 typedef struct cf_case {
     char name[128];
@@ -84,6 +88,11 @@ void cf_mesh_copy(cf_mesh *dst, const cf_mesh *src);
  * directions (light_mv applied in double), the draw-time modelview. */
 void cf_state_env(const cf_state *s, lgl_env *env);
 const char *cf_enum_name(GLenum e);
+/* A bicubic patch (glMap2f GL_MAP2_VERTEX_3 layout: u stride 3, v stride
+ * 12) that is the plane through pos perpendicular to the unit normal n,
+ * with its row v = 0 collapsed into pos: du x dv = 0 there, the limit of
+ * the normals around it is n.  The pole is at (u, v) = (0.5, 0). */
+void cf_pole_patch(const float pos[4], const float n[3], float cp[48]);
 
 /* ---- render.c ---------------------------------------------------------- */
 /* Who lights: litgl in one of its precisions, or Mesa (LITGL_BYPASS). */

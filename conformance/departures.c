@@ -24,7 +24,7 @@ typedef struct departure {
     const char *found; /* where it came from */
     cf_case c;
     int face;          /* which colour of vertex 0 to report: 0 front, 1 back */
-    int api;           /* 0: a colour; 1, 2: an API check (see api_check) */
+    int api;           /* 0: a colour; 1, 2, 3: an API check (see api_check) */
 } departure;
 
 static void set4(float d[4], float a, float b, float c, float e)
@@ -248,36 +248,94 @@ static int build(departure *d)
     x->c.st.local_viewer = true;
     x->c.st.perspective = true;
 
+    NEW("raster-pos-object-coordinates-positional",
+        "glRasterPos with a positional light and a modelview that moves the point",
+        "the raster position is lit as a vertex, in eye coordinates: L from the eye-space position (0.5, 0, -2)",
+        "test_raster");
+    point(x, 0, 0, 1);
+    diffuse_only(&x->c.st);
+    x->c.prim = CF_RASTER;
+    set4(x->c.mesh.pos, 0.5f, 0, 0, 1);
+    set4(x->c.st.light[0].position, 0, 0, 0, 1); /* the eye */
+    x->c.st.mv[14] = -2;
+
+    NEW("raster-pos-object-coordinates-local-viewer", "glRasterPos with a local viewer",
+        "the raster position is lit as a vertex, in eye coordinates: E toward the eye from (0.5, 0, -1)",
+        "test_raster");
+    point(x, 0, 0, 1);
+    specular_only(&x->c.st, 20);
+    x->c.prim = CF_RASTER;
+    set4(x->c.mesh.pos, 0.5f, 0, 0, 1);
+    x->c.st.local_viewer = true;
+    x->c.st.mv[14] = -1;
+
+    NEW("eval-auto-normal-pole", "GL_AUTO_NORMAL at a patch's degenerate edge (as at the teapot's poles)",
+        "n = du x dv normalized, which is 0 there; lighting.md: where a limit exists, return it: the limit of the "
+        "normals around the pole, (0, 0, 1)",
+        "test_eval");
+    point(x, 0, 0, 1);
+    diffuse_only(&x->c.st);
+    x->c.prim = CF_EVAL_POLE;
+
     NEW("nan-spot-exponent-accepted", "glLightf(GL_SPOT_EXPONENT, NaN)",
         "GL_INVALID_VALUE (NaN is not in [0,128]); the state unchanged", "test_departures");
     x->api = 1;
     NEW("lightf-vector-pname-accepted", "glLightf(GL_LIGHT0, GL_POSITION, 1)",
         "GL_INVALID_ENUM: GL_POSITION is not a scalar parameter", "test_departures");
     x->api = 2;
+    NEW("edge-flags-line-mode-feedback", "GL_LINE polygons with per-vertex edge flags in GL_FEEDBACK",
+        "a triangle with edge flags (true, true, false): its two flagged edges fed back as line tokens, 30 values; "
+        "litgl hands the polygon to Mesa, so it inherits Mesa's answer",
+        "test_immediate");
+    x->api = 3;
 #undef NEW
     return n;
 }
 
-/* The API entries: the error each GL raises. */
-static GLenum api_check(int api, bool mesa)
+/* The API entries' answers: the error each GL raises (1, 2), or how many
+ * values the feedback of a GL_LINE triangle with edge flags has (3). */
+static int api_check(int api, bool mesa)
 {
     void *ctx = cf_context_open(16, 16);
     if (mesa)
         litglParameteri(LITGL_BYPASS, GL_TRUE);
     while (glGetError() != GL_NO_ERROR)
         ;
-    if (api == 1)
-        glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, NAN);
-    else
-        glLightf(GL_LIGHT0, GL_POSITION, 1.0f);
-    GLenum e = glGetError();
+    int answer;
+    if (api == 3) {
+        static GLfloat fb[256];
+        glFeedbackBuffer(256, GL_3D_COLOR, fb);
+        glRenderMode(GL_FEEDBACK);
+        glEnable(GL_LIGHTING);
+        glEnable(GL_LIGHT0);
+        glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+        glBegin(GL_TRIANGLES);
+        glNormal3f(0, 0, 1);
+        glEdgeFlag(GL_TRUE);
+        glVertex2f(-0.5f, -0.5f);
+        glVertex2f(0.5f, -0.5f);
+        glEdgeFlag(GL_FALSE);
+        glVertex2f(0, 0.5f);
+        glEnd();
+        answer = glRenderMode(GL_RENDER);
+    } else {
+        if (api == 1)
+            glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, NAN);
+        else
+            glLightf(GL_LIGHT0, GL_POSITION, 1.0f);
+        answer = (int)glGetError();
+    }
     cf_context_close(ctx);
-    return e;
+    return answer;
 }
 
-static const char *error_name(GLenum e)
+static const char *api_text(int api, int answer, char *buf, size_t len)
 {
-    switch (e) {
+    if (api == 3) {
+        snprintf(buf, len, "%d feedback values", answer);
+        return buf;
+    }
+    switch ((GLenum)answer) {
     case GL_NO_ERROR: return "GL_NO_ERROR (accepted)";
     case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
     case GL_INVALID_VALUE: return "GL_INVALID_VALUE";
@@ -285,6 +343,17 @@ static const char *error_name(GLenum e)
     default: return "another error";
     }
 }
+
+static const char *api_repro[4] = {
+    NULL,
+    "glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, NAN);\nprintf(\"0x%x\\n\", glGetError());\n",
+    "glLightf(GL_LIGHT0, GL_POSITION, 1.0f);\nprintf(\"0x%x\\n\", glGetError());\n",
+    "GLfloat fb[256];\nglFeedbackBuffer(256, GL_3D_COLOR, fb);\nglRenderMode(GL_FEEDBACK);\n"
+    "glEnable(GL_LIGHTING);\nglEnable(GL_LIGHT0);\nglPolygonMode(GL_FRONT_AND_BACK, GL_LINE);\n"
+    "glBegin(GL_TRIANGLES);\nglNormal3f(0, 0, 1);\nglEdgeFlag(GL_TRUE);\nglVertex2f(-0.5f, -0.5f);\n"
+    "glVertex2f(0.5f, -0.5f);\nglEdgeFlag(GL_FALSE);\nglVertex2f(0, 0.5f);\nglEnd();\n"
+    "printf(\"%d\\n\", glRenderMode(GL_RENDER)); /* 30: two line tokens of two vertices */\n",
+};
 
 static void color_json(const char *key, const double c[4])
 {
@@ -325,18 +394,19 @@ static void run_one(const departure *d)
     printf(", \"found\": ");
     cf_json_string(stdout, d->found);
     if (d->api) {
-        static const GLenum want[3] = {0, GL_INVALID_VALUE, GL_INVALID_ENUM};
-        GLenum m = api_check(d->api, true), l = api_check(d->api, false);
+        /* 30: two GL_LINE(_RESET)_TOKENs of two GL_3D_COLOR vertices. */
+        static const int want[4] = {0, GL_INVALID_VALUE, GL_INVALID_ENUM, 2 * (1 + 2 * 7)};
+        int m = api_check(d->api, true), l = api_check(d->api, false);
+        char bt[32], bm[32], bl[32];
         printf(", \"renderer\": ");
         cf_json_string(stdout, cf_renderer());
         printf(", \"api\": true, \"truth_text\": \"%s\", \"mesa_text\": \"%s\", \"litgl_text\": \"%s\", "
-               "\"mesa_departs\": %s, \"litgl_right\": %s",
-               error_name(want[d->api]), error_name(m), error_name(l), m != want[d->api] ? "true" : "false",
-               l == want[d->api] ? "true" : "false");
+               "\"mesa_departs\": %s, \"litgl_right\": %s, \"inherited\": %s",
+               api_text(d->api, want[d->api], bt, sizeof bt), api_text(d->api, m, bm, sizeof bm),
+               api_text(d->api, l, bl, sizeof bl), m != want[d->api] ? "true" : "false",
+               l == want[d->api] ? "true" : "false", d->api == 3 && l == m ? "true" : "false");
         printf(", \"repro\": ");
-        cf_json_string(stdout,
-                       d->api == 1 ? "glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, NAN);\nprintf(\"0x%x\\n\", glGetError());\n"
-                                   : "glLightf(GL_LIGHT0, GL_POSITION, 1.0f);\nprintf(\"0x%x\\n\", glGetError());\n");
+        cf_json_string(stdout, api_repro[d->api]);
         printf("}\n");
         return;
     }
@@ -378,7 +448,7 @@ static void run_one(const departure *d)
 int cf_cmd_departures(int argc, char **argv)
 {
     const char *only = argc >= 2 && !strcmp(argv[0], "--only") ? argv[1] : NULL;
-    departure *d = calloc(32, sizeof *d);
+    departure *d = calloc(40, sizeof *d);
     int n = build(d);
     for (int i = 0; i < n; i++) {
         if (!only || !strcmp(only, d[i].id))

@@ -291,6 +291,36 @@ static void draw_point(const cf_case *c, size_t i)
     }
 }
 
+/* A raster position lit like a vertex: its colour is fed back by an empty
+ * bitmap (GL_BITMAP_TOKEN). */
+static void draw_raster(const cf_case *c, size_t i)
+{
+    const cf_mesh *m = &c->mesh;
+    glPassThrough((GLfloat)i);
+    if (c->per_vertex_color)
+        glColor4fv(m->col + 4 * i);
+    glNormal3fv(m->nrm + 3 * i);
+    glRasterPos4fv(m->pos + 4 * i);
+    glBitmap(0, 0, 0, 0, 0, 0, NULL);
+}
+
+/* The vertex as the degenerate corner of an auto-normal patch. */
+static void draw_pole(const cf_case *c, size_t i)
+{
+    const cf_mesh *m = &c->mesh;
+    float cp[48];
+    cf_pole_patch(m->pos + 4 * i, m->nrm + 3 * i, cp);
+    glMap2f(GL_MAP2_VERTEX_3, 0, 1, 3, 4, 0, 1, 12, 4, cp);
+    glEnable(GL_MAP2_VERTEX_3);
+    glEnable(GL_AUTO_NORMAL);
+    glPassThrough((GLfloat)i);
+    if (c->per_vertex_color)
+        glColor4fv(m->col + 4 * i);
+    glBegin(GL_POINTS);
+    glEvalCoord2f(0.5f, 0.0f);
+    glEnd();
+}
+
 /* Triangles: each one twice, once in each winding, so every vertex is
  * seen on a front-facing and on a back-facing polygon. */
 static void draw_triangles(const cf_case *c)
@@ -402,10 +432,15 @@ void cf_apply_and_draw(const cf_case *c)
             glColorPointer(4, GL_FLOAT, 0, m->col);
         }
     }
-    if (c->prim == CF_POINTS)
-        for (size_t i = 0; i < m->n; i++)
+    for (size_t i = 0; c->prim != CF_TRIANGLES && i < m->n; i++) {
+        if (c->prim == CF_POINTS)
             draw_point(c, i);
-    else
+        else if (c->prim == CF_RASTER)
+            draw_raster(c, i);
+        else
+            draw_pole(c, i);
+    }
+    if (c->prim == CF_TRIANGLES)
         draw_triangles(c);
     glDisableClientState(GL_VERTEX_ARRAY);
     glDisableClientState(GL_NORMAL_ARRAY);
@@ -475,8 +510,9 @@ static void parse(const cf_case *c, const GLfloat *fb, int len, cf_colors *out)
         for (int k = 0; k < nv; k++, i += 7)
             if (k < keep)
                 memcpy(&poly[k], fb + i, sizeof(cf_fbvert));
-        if (c->prim == CF_POINTS) {
-            if (token == GL_POINT_TOKEN && tag >= 0 && (size_t)tag < c->mesh.n)
+        if (c->prim != CF_TRIANGLES) {
+            GLenum want = c->prim == CF_RASTER ? GL_BITMAP_TOKEN : GL_POINT_TOKEN;
+            if (token == (int)want && tag >= 0 && (size_t)tag < c->mesh.n)
                 record(out, (size_t)tag, 0, &poly[0]);
             else
                 out->unmatched++;
@@ -516,7 +552,7 @@ int cf_render_colors(const cf_case *c, enum cf_lighter who, cf_colors *out)
     cf_ctx *ctx = cf_render_begin(who, CF_VIEWPORT, CF_VIEWPORT);
     if (!ctx)
         return -1;
-    size_t cap = c->prim == CF_POINTS ? 12 * c->mesh.n + 64 : 2 * (6 * c->mesh.ntri) * 23 + 64;
+    size_t cap = c->prim != CF_TRIANGLES ? 12 * c->mesh.n + 64 : 2 * (6 * c->mesh.ntri) * 23 + 64;
     GLfloat *fb = malloc(cap * sizeof(GLfloat));
     glFeedbackBuffer((GLsizei)cap, GL_3D_COLOR, fb);
     glRenderMode(GL_FEEDBACK);

@@ -76,12 +76,14 @@ def summary_rows(r):
                  "NaN/Inf outputs: %d; known litgl bugs: %d" % (nf, known), right + known == len(ex) and nf == 0))
     dep = [by for by in r["departures"].values()]
     lr = sum(1 for by in dep if all(d["litgl_right"] for d in by.values()))
+    inh = sum(1 for by in dep if not all(d["litgl_right"] for d in by.values())
+              and all(d["litgl_right"] or d.get("inherited") for d in by.values()))
     rows.append(("departures: litgl gives the specification's answer", len(dep), lr, 0.0, 0.0,
                  100.0 * lr / max(len(dep), 1),
-                 "Mesa departs: llvmpipe %d, softpipe %d" % (
+                 "Mesa departs: llvmpipe %d, softpipe %d; in Mesa's rasterization, inherited by litgl: %d" % (
                      sum(1 for by in dep if by.get("llvmpipe", {}).get("mesa_departs")),
-                     sum(1 for by in dep if by.get("softpipe", {}).get("mesa_departs"))),
-                 lr == len(dep)))
+                     sum(1 for by in dep if by.get("softpipe", {}).get("mesa_departs")), inh),
+                 lr + inh == len(dep)))
     return rows
 
 
@@ -225,6 +227,8 @@ def write(out, r):
         if not d:
             continue
         ok = all(x["litgl_right"] for x in by.values())
+        if not ok and all(x["litgl_right"] or x.get("inherited") for x in by.values()):
+            ok = None  # Mesa's rasterization: litgl inherits the answer
         if d.get("api"):
             cols = [esc(d["truth_text"]), esc(d["mesa_text"]), esc(s.get("mesa_text", "-")), esc(d["litgl_text"]),
                     esc(d["litgl_text"])]

@@ -114,6 +114,59 @@ static size_t vertex_at(const cf_case *c, size_t k)
     return c->mesh.idx[3 * t + (size_t)order[j]];
 }
 
+/* Points, or triangles in both windings as the case draws them (the
+ * second copy shows the other face's colour), in glBegin/glEnd. */
+static void write_vertices(FILE *f, const cf_case *c)
+{
+    bool tris = c->prim == CF_TRIANGLES;
+    fprintf(f, "    glBegin(%s);\n", tris ? "GL_TRIANGLES" : "GL_POINTS");
+    size_t nv = tris ? 6 * c->mesh.ntri : c->mesh.n;
+    for (size_t k = 0; k < nv; k++) {
+        size_t i = vertex_at(c, k);
+        if (c->per_vertex_color) {
+            fputs("    glColor4fv(", f);
+            vec(f, c->mesh.col + 4 * i, 4);
+            fputs(");\n", f);
+        }
+        fputs("    glNormal3fv(", f);
+        vec(f, c->mesh.nrm + 3 * i, 3);
+        fputs(");\n    glVertex4fv(", f);
+        vec(f, c->mesh.pos + 4 * i, 4);
+        fputs(");\n", f);
+    }
+    fputs("    glEnd();\n", f);
+}
+
+/* Raster positions (their colour fed back by an empty bitmap) and
+ * auto-normal patch poles, as render.c draws them. */
+static void write_special(FILE *f, const cf_case *c)
+{
+    for (size_t i = 0; i < c->mesh.n; i++) {
+        if (c->prim == CF_EVAL_POLE) {
+            float cp[48];
+            cf_pole_patch(c->mesh.pos + 4 * i, c->mesh.nrm + 3 * i, cp);
+            fputs("    /* A patch whose row v = 0 is one point: du x dv = 0 there. */\n", f);
+            fputs("    glMap2f(GL_MAP2_VERTEX_3, 0, 1, 3, 4, 0, 1, 12, 4, ", f);
+            vec(f, cp, 48);
+            fputs(");\n    glEnable(GL_MAP2_VERTEX_3);\n    glEnable(GL_AUTO_NORMAL);\n", f);
+        }
+        if (c->per_vertex_color) {
+            fputs("    glColor4fv(", f);
+            vec(f, c->mesh.col + 4 * i, 4);
+            fputs(");\n", f);
+        }
+        if (c->prim == CF_RASTER) {
+            fputs("    glNormal3fv(", f);
+            vec(f, c->mesh.nrm + 3 * i, 3);
+            fputs(");\n    glRasterPos4fv(", f);
+            vec(f, c->mesh.pos + 4 * i, 4);
+            fputs(");\n    glBitmap(0, 0, 0, 0, 0, 0, NULL); /* feeds back the raster colour */\n", f);
+        } else {
+            fputs("    glBegin(GL_POINTS);\n    glEvalCoord2f(0.5f, 0.0f);\n    glEnd();\n", f);
+        }
+    }
+}
+
 void cf_write_repro(FILE *f, const cf_case *c, const char *title)
 {
     cf_state d;
@@ -204,25 +257,12 @@ void cf_write_repro(FILE *f, const cf_case *c, const char *title)
         vec(f, s->mv, 16);
         fputs(");\n", f);
     }
-    bool tris = c->prim == CF_TRIANGLES;
-    fprintf(f, "    glBegin(%s);\n", tris ? "GL_TRIANGLES" : "GL_POINTS");
-    /* Triangles in both windings, as the case draws them: the second
-     * copy shows the other face's colour. */
-    size_t nv = tris ? 6 * c->mesh.ntri : c->mesh.n;
-    for (size_t k = 0; k < nv; k++) {
-        size_t i = vertex_at(c, k);
-        if (c->per_vertex_color) {
-            fputs("    glColor4fv(", f);
-            vec(f, c->mesh.col + 4 * i, 4);
-            fputs(");\n", f);
-        }
-        fputs("    glNormal3fv(", f);
-        vec(f, c->mesh.nrm + 3 * i, 3);
-        fputs(");\n    glVertex4fv(", f);
-        vec(f, c->mesh.pos + 4 * i, 4);
-        fputs(");\n", f);
-    }
-    fputs("    glEnd();\n    int n = glRenderMode(GL_RENDER);\n", f);
+    if (c->prim == CF_RASTER || c->prim == CF_EVAL_POLE)
+        write_special(f, c);
+    else
+        write_vertices(f, c);
+    size_t nv = c->prim == CF_TRIANGLES ? 6 * c->mesh.ntri : c->mesh.n;
+    fputs("    int n = glRenderMode(GL_RENDER);\n", f);
     /* The specification's answers, from the truth evaluator: front and
      * (two-sided lighting) back colour of each vertex, in issue order. */
     fputs("    static const double spec[][8] = {\n", f);
