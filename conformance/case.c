@@ -36,24 +36,10 @@ void cf_mat_mul(float out[16], const float a[16], const float b[16])
 void cf_state_defaults(cf_state *s)
 {
     memset(s, 0, sizeof *s);
-    for (int i = 0; i < CF_LIGHTS; i++) {
-        cf_light *l = &s->light[i];
-        float v = i == 0 ? 1.0f : 0.0f;
-        set4(l->ambient, 0, 0, 0, 1);
-        set4(l->diffuse, v, v, v, 1);
-        set4(l->specular, v, v, v, 1);
-        set4(l->position, 0, 0, 1, 0);
-        l->spot_direction[2] = -1;
-        l->spot_cutoff = 180;
-        l->attenuation[0] = 1;
-    }
-    for (int f = 0; f < 2; f++) {
-        cf_material *m = &s->material[f];
-        set4(m->emission, 0, 0, 0, 1);
-        set4(m->ambient, 0.2f, 0.2f, 0.2f, 1);
-        set4(m->diffuse, 0.8f, 0.8f, 0.8f, 1);
-        set4(m->specular, 0, 0, 0, 1);
-    }
+    for (int i = 0; i < CF_LIGHTS; i++)
+        ls_light_defaults(&s->light[i], i);
+    for (int f = 0; f < 2; f++)
+        ls_material_defaults(&s->material[f]);
     set4(s->scene_ambient, 0.2f, 0.2f, 0.2f, 1);
     s->cm_face = GL_FRONT_AND_BACK;
     s->cm_mode = GL_AMBIENT_AND_DIFFUSE;
@@ -105,58 +91,20 @@ static void copy4(double d[4], const float s[4])
         d[i] = s[i];
 }
 
-static enum lgl_cm_mode cm_mode(GLenum m)
-{
-    switch (m) {
-    case GL_EMISSION: return LGL_CM_EMISSION;
-    case GL_AMBIENT: return LGL_CM_AMBIENT;
-    case GL_DIFFUSE: return LGL_CM_DIFFUSE;
-    case GL_SPECULAR: return LGL_CM_SPECULAR;
-    default: return LGL_CM_AMBIENT_AND_DIFFUSE;
-    }
-}
-
 void cf_state_env(const cf_state *s, lgl_env *env)
 {
     lgl_env_defaults(env);
-    const float *m = s->light_mv;
-    for (int i = 0; i < CF_LIGHTS; i++) {
-        const cf_light *l = &s->light[i];
-        lgl_light_params *e = &env->light[i];
-        e->enabled = l->on;
-        copy4(e->ambient, l->ambient);
-        copy4(e->diffuse, l->diffuse);
-        copy4(e->specular, l->specular);
-        for (int r = 0; r < 4; r++) {
-            e->position[r] = 0;
-            for (int k = 0; k < 4; k++)
-                e->position[r] += (double)m[4 * k + r] * l->position[k];
-        }
-        for (int r = 0; r < 3; r++) {
-            e->spot_direction[r] = 0;
-            for (int k = 0; k < 3; k++)
-                e->spot_direction[r] += (double)m[4 * k + r] * l->spot_direction[k];
-            e->attenuation[r] = l->attenuation[r];
-        }
-        e->spot_exponent = l->spot_exponent;
-        e->spot_cutoff = l->spot_cutoff;
-    }
-    for (int f = 0; f < 2; f++) {
-        const cf_material *src = &s->material[f];
-        lgl_material_params *dst = &env->material[f];
-        copy4(dst->emission, src->emission);
-        copy4(dst->ambient, src->ambient);
-        copy4(dst->diffuse, src->diffuse);
-        copy4(dst->specular, src->specular);
-        dst->shininess = src->shininess;
-    }
+    for (int i = 0; i < CF_LIGHTS; i++)
+        ls_light_env(&s->light[i], s->light_mv, &env->light[i]);
+    for (int f = 0; f < 2; f++)
+        ls_material_env(&s->material[f], &env->material[f]);
     copy4(env->scene_ambient, s->scene_ambient);
     env->local_viewer = s->local_viewer;
     env->two_side = s->two_side;
     env->separate_specular = s->separate_specular;
     env->color_material = s->color_material;
-    env->cm_faces = s->cm_face == GL_FRONT ? LGL_FACE_FRONT : s->cm_face == GL_BACK ? LGL_FACE_BACK : LGL_FACE_BOTH;
-    env->cm_mode = cm_mode(s->cm_mode);
+    env->cm_faces = ls_cm_faces(s->cm_face);
+    env->cm_mode = ls_cm_mode(s->cm_mode);
     env->normalize = s->normalize;
     env->rescale_normal = s->rescale;
     for (int i = 0; i < 16; i++)

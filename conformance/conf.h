@@ -19,22 +19,14 @@
 #include <stdio.h>
 
 #include "light.h"
+#include "lit_state.h"
 
 enum { CF_LIGHTS = 8, CF_VIEWPORT = 256 };
 
-typedef struct cf_light {
-    bool on;
-    float ambient[4], diffuse[4], specular[4];
-    float position[4];       /* as passed to glLightfv, under light_mv */
-    float spot_direction[3]; /* idem */
-    float spot_exponent, spot_cutoff;
-    float attenuation[3];
-} cf_light;
-
-typedef struct cf_material {
-    float emission[4], ambient[4], diffuse[4], specular[4];
-    float shininess;
-} cf_material;
+/* A light (position and spot direction as passed to glLightfv, under
+ * light_mv) and a material: lit_state.h, shared with tests/gl. */
+typedef ls_light cf_light;
+typedef ls_material cf_material;
 
 typedef struct cf_state {
     cf_light light[CF_LIGHTS];

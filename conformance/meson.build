@@ -2,11 +2,19 @@
 # reference, an independent truth evaluator and a per-pixel GLSL oracle;
 # conformance/run orchestrates and writes the HTML report (issue 5).
 
+# One light and one material through GL and for the light core: also built
+# by the GL test harness (tests/gl/harness.c).
+lit_state_dep = declare_dependency(
+  sources: files('lit_state.c'),
+  include_directories: include_directories('.'),
+  dependencies: [light_dep],
+)
+
 # litgl first on the link line: its gl* entry points are the ones called.
 litgl_conform = executable('litgl-conform',
   files('main.c', 'case.c', 'render.c', 'truth.c', 'compare.c', 'util.c',
         'sweep.c', 'repro.c', 'minimize.c', 'extremes.c', 'departures.c', 'scene.c'),
-  dependencies: [litgl_dep, light_dep, tools_common_dep, osmesa_dep, m_dep],
+  dependencies: [litgl_dep, light_dep, lit_state_dep, tools_common_dep, osmesa_dep, m_dep],
 )
 
 # The per-pixel oracle links OSMesa alone: no litgl between it and the GL.

@@ -217,58 +217,6 @@ static void window_of(const view *v, const double e[4], double w[2])
 
 /* ---- issuing the case ---------------------------------------------------- */
 
-/* With `minimal`, a parameter equal to its default is not issued. */
-static void lightv(bool minimal, GLenum id, GLenum pname, const float *v, const float *dflt, int n)
-{
-    if (!minimal || memcmp(v, dflt, (size_t)n * sizeof(float)))
-        glLightfv(id, pname, v);
-}
-
-static void lightf(bool minimal, GLenum id, GLenum pname, float v, float dflt)
-{
-    if (!minimal || memcmp(&v, &dflt, sizeof v))
-        glLightf(id, pname, v);
-}
-
-static void apply_light(bool minimal, int i, const cf_light *l, const cf_light *d)
-{
-    GLenum id = GL_LIGHT0 + (GLenum)i;
-    if (minimal && !l->on) {
-        glDisable(id);
-        return;
-    }
-    lightv(minimal, id, GL_AMBIENT, l->ambient, d->ambient, 4);
-    lightv(minimal, id, GL_DIFFUSE, l->diffuse, d->diffuse, 4);
-    lightv(minimal, id, GL_SPECULAR, l->specular, d->specular, 4);
-    lightv(minimal, id, GL_POSITION, l->position, d->position, 4);
-    lightv(minimal, id, GL_SPOT_DIRECTION, l->spot_direction, d->spot_direction, 3);
-    lightf(minimal, id, GL_SPOT_EXPONENT, l->spot_exponent, d->spot_exponent);
-    lightf(minimal, id, GL_SPOT_CUTOFF, l->spot_cutoff, d->spot_cutoff);
-    lightf(minimal, id, GL_CONSTANT_ATTENUATION, l->attenuation[0], d->attenuation[0]);
-    lightf(minimal, id, GL_LINEAR_ATTENUATION, l->attenuation[1], d->attenuation[1]);
-    lightf(minimal, id, GL_QUADRATIC_ATTENUATION, l->attenuation[2], d->attenuation[2]);
-    if (l->on)
-        glEnable(id);
-    else
-        glDisable(id);
-}
-
-static void materialv(bool minimal, GLenum face, GLenum pname, const float *v, const float *d)
-{
-    if (!minimal || memcmp(v, d, 4 * sizeof(float)))
-        glMaterialfv(face, pname, v);
-}
-
-static void apply_material(bool minimal, GLenum face, const cf_material *m, const cf_material *d)
-{
-    materialv(minimal, face, GL_EMISSION, m->emission, d->emission);
-    materialv(minimal, face, GL_AMBIENT, m->ambient, d->ambient);
-    materialv(minimal, face, GL_DIFFUSE, m->diffuse, d->diffuse);
-    materialv(minimal, face, GL_SPECULAR, m->specular, d->specular);
-    if (!minimal || m->shininess != d->shininess)
-        glMaterialf(face, GL_SHININESS, m->shininess);
-}
-
 static void draw_point(const cf_case *c, size_t i)
 {
     const cf_mesh *m = &c->mesh;
@@ -391,10 +339,11 @@ void cf_apply_and_draw(const cf_case *c)
     cf_state d;
     cf_state_defaults(&d);
     bool mini = c->minimal_calls;
+    /* minimal_calls: a parameter equal to its default is not issued. */
     for (int i = 0; i < CF_LIGHTS; i++)
-        apply_light(mini, i, &s->light[i], &d.light[i]);
-    apply_material(mini, GL_FRONT, &s->material[0], &d.material[0]);
-    apply_material(mini, GL_BACK, &s->material[1], &d.material[1]);
+        ls_apply_light(i, &s->light[i], mini ? &d.light[i] : NULL);
+    ls_apply_material(GL_FRONT, &s->material[0], mini ? &d.material[0] : NULL);
+    ls_apply_material(GL_BACK, &s->material[1], mini ? &d.material[1] : NULL);
     if (!mini || memcmp(s->scene_ambient, d.scene_ambient, sizeof d.scene_ambient))
         glLightModelfv(GL_LIGHT_MODEL_AMBIENT, s->scene_ambient);
     if (!mini || s->local_viewer)

@@ -35,25 +35,11 @@ void t_scene_defaults(t_scene *s, const char *name)
 {
     memset(s, 0, sizeof *s);
     s->name = name;
-    for (int i = 0; i < 8; i++) {
-        t_light *l = &s->light[i];
-        float v = i == 0 ? 1.0f : 0.0f;
-        t_set4(l->ambient, 0, 0, 0, 1);
-        t_set4(l->diffuse, v, v, v, 1);
-        t_set4(l->specular, v, v, v, 1);
-        t_set4(l->position, 0, 0, 1, 0);
-        l->spot_direction[2] = -1;
-        l->spot_cutoff = 180;
-        l->attenuation[0] = 1;
-    }
+    for (int i = 0; i < 8; i++)
+        ls_light_defaults(&s->light[i], i);
     s->light[0].on = true;
-    t_material *m[2] = {&s->front, &s->back};
-    for (int f = 0; f < 2; f++) {
-        t_set4(m[f]->emission, 0, 0, 0, 1);
-        t_set4(m[f]->ambient, 0.2f, 0.2f, 0.2f, 1);
-        t_set4(m[f]->diffuse, 0.8f, 0.8f, 0.8f, 1);
-        t_set4(m[f]->specular, 0, 0, 0, 1);
-    }
+    ls_material_defaults(&s->front);
+    ls_material_defaults(&s->back);
     t_set4(s->scene_ambient, 0.2f, 0.2f, 0.2f, 1);
     s->cm_face = GL_FRONT_AND_BACK;
     s->cm_mode = GL_AMBIENT_AND_DIFFUSE;
@@ -72,53 +58,20 @@ static void copy4d(double d[4], const float s[4])
         d[i] = s[i];
 }
 
-static void material_env(lgl_material_params *e, const t_material *m)
-{
-    copy4d(e->emission, m->emission);
-    copy4d(e->ambient, m->ambient);
-    copy4d(e->diffuse, m->diffuse);
-    copy4d(e->specular, m->specular);
-    e->shininess = m->shininess;
-}
-
-static enum lgl_cm_mode cm_mode(GLenum m)
-{
-    switch (m) {
-    case GL_EMISSION: return LGL_CM_EMISSION;
-    case GL_AMBIENT: return LGL_CM_AMBIENT;
-    case GL_DIFFUSE: return LGL_CM_DIFFUSE;
-    case GL_SPECULAR: return LGL_CM_SPECULAR;
-    default: return LGL_CM_AMBIENT_AND_DIFFUSE;
-    }
-}
-
 void t_scene_env(const t_scene *s, lgl_env *env)
 {
     lgl_env_defaults(env);
-    for (int i = 0; i < 8; i++) {
-        const t_light *l = &s->light[i];
-        lgl_light_params *e = &env->light[i];
-        e->enabled = l->on;
-        copy4d(e->ambient, l->ambient);
-        copy4d(e->diffuse, l->diffuse);
-        copy4d(e->specular, l->specular);
-        copy4d(e->position, l->position);
-        for (int k = 0; k < 3; k++) {
-            e->spot_direction[k] = l->spot_direction[k];
-            e->attenuation[k] = l->attenuation[k];
-        }
-        e->spot_exponent = l->spot_exponent;
-        e->spot_cutoff = l->spot_cutoff;
-    }
-    material_env(&env->material[0], &s->front);
-    material_env(&env->material[1], &s->back);
+    for (int i = 0; i < 8; i++)
+        ls_light_env(&s->light[i], NULL, &env->light[i]);
+    ls_material_env(&s->front, &env->material[0]);
+    ls_material_env(&s->back, &env->material[1]);
     copy4d(env->scene_ambient, s->scene_ambient);
     env->local_viewer = s->local_viewer;
     env->two_side = s->two_side;
     env->separate_specular = s->separate_specular;
     env->color_material = s->color_material;
-    env->cm_faces = s->cm_face == GL_FRONT ? LGL_FACE_FRONT : s->cm_face == GL_BACK ? LGL_FACE_BACK : LGL_FACE_BOTH;
-    env->cm_mode = cm_mode(s->cm_mode);
+    env->cm_faces = ls_cm_faces(s->cm_face);
+    env->cm_mode = ls_cm_mode(s->cm_mode);
     env->normalize = s->normalize;
     env->rescale_normal = s->rescale;
     for (int i = 0; i < 16; i++)
@@ -188,34 +141,6 @@ void t_context_close(void *ctx)
     OSMesaDestroyContext(c->osmesa);
     free(c->buffer);
     free(c);
-}
-
-static void apply_light(int i, const t_light *l)
-{
-    GLenum id = GL_LIGHT0 + (GLenum)i;
-    glLightfv(id, GL_AMBIENT, l->ambient);
-    glLightfv(id, GL_DIFFUSE, l->diffuse);
-    glLightfv(id, GL_SPECULAR, l->specular);
-    glLightfv(id, GL_POSITION, l->position);
-    glLightfv(id, GL_SPOT_DIRECTION, l->spot_direction);
-    glLightf(id, GL_SPOT_EXPONENT, l->spot_exponent);
-    glLightf(id, GL_SPOT_CUTOFF, l->spot_cutoff);
-    glLightf(id, GL_CONSTANT_ATTENUATION, l->attenuation[0]);
-    glLightf(id, GL_LINEAR_ATTENUATION, l->attenuation[1]);
-    glLightf(id, GL_QUADRATIC_ATTENUATION, l->attenuation[2]);
-    if (l->on)
-        glEnable(id);
-    else
-        glDisable(id);
-}
-
-static void apply_material(GLenum face, const t_material *m)
-{
-    glMaterialfv(face, GL_EMISSION, m->emission);
-    glMaterialfv(face, GL_AMBIENT, m->ambient);
-    glMaterialfv(face, GL_DIFFUSE, m->diffuse);
-    glMaterialfv(face, GL_SPECULAR, m->specular);
-    glMaterialf(face, GL_SHININESS, m->shininess);
 }
 
 static void draw_mesh(const t_scene *s, const t_mesh *m)
@@ -295,9 +220,9 @@ void t_scene_draw(const t_scene *s, const t_mesh *m)
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
     for (int i = 0; i < 8; i++)
-        apply_light(i, &s->light[i]);
-    apply_material(GL_FRONT, &s->front);
-    apply_material(GL_BACK, &s->back);
+        ls_apply_light(i, &s->light[i], NULL);
+    ls_apply_material(GL_FRONT, &s->front, NULL);
+    ls_apply_material(GL_BACK, &s->back, NULL);
     glLightModelfv(GL_LIGHT_MODEL_AMBIENT, s->scene_ambient);
     glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, s->local_viewer);
     glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, s->two_side);

@@ -9,20 +9,12 @@
 #include <stddef.h>
 
 #include "light.h"
+#include "lit_state.h"
 
-typedef struct t_light {
-    bool on;
-    float ambient[4], diffuse[4], specular[4];
-    float position[4]; /* eye coordinates: set with an identity modelview */
-    float spot_direction[3];
-    float spot_exponent, spot_cutoff;
-    float attenuation[3];
-} t_light;
-
-typedef struct t_material {
-    float emission[4], ambient[4], diffuse[4], specular[4];
-    float shininess;
-} t_material;
+/* A light (position and spot direction in eye coordinates: set with an
+ * identity modelview) and a material: conformance/lit_state.h. */
+typedef ls_light t_light;
+typedef ls_material t_material;
 
 /* How the mesh is drawn: glDrawElements (unsigned int, short, byte indices),
  * glDrawArrays, glBegin/glEnd. */

@@ -1,9 +1,9 @@
 # GL-level tests: litgl linked directly, OSMesa underneath.  litgl comes
 # first on the link line so its entry points are the ones the test calls.
 gl_harness = static_library('gl_harness', 'harness.c',
-  dependencies: [litgl_dep, light_dep, osmesa_dep, m_dep])
+  dependencies: [litgl_dep, light_dep, lit_state_dep, osmesa_dep, m_dep])
 
-gl_test_deps = [litgl_dep, light_dep, osmesa_dep, m_dep]
+gl_test_deps = [litgl_dep, light_dep, lit_state_dep.partial_dependency(includes: true), osmesa_dep, m_dep]
 
 foreach t : ['parity', 'state', 'departures', 'dlist', 'attrib', 'pixels', 'sources', 'immediate', 'raster', 'eval', 'client_attrib', 'twoside', 'buffer_writes', 'dlist_pbo']
   exe = executable('test_' + t, 'test_' + t + '.c',
