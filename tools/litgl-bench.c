@@ -31,10 +31,11 @@ void bench_csv_row(bench_csv *csv, const char *section, const char *subject, con
 static void usage(FILE *f)
 {
     fprintf(f,
-            "usage: litgl-bench [--quick] [--reps N] [--size WxH] [--out DIR] [--data DIR]\n"
+            "usage: litgl-bench [--quick] [--kernel] [--reps N] [--size WxH] [--out DIR] [--data DIR]\n"
             "Measure litgl's lighting against Mesa's; print tables; write DIR/bench.csv and\n"
             "DIR/litgl-bench.png (gnuplot).\n"
             "  --quick      tiny sizes and few repetitions (the smoke test)\n"
+            "  --kernel     the light core's throughput and error only (no frames, no plot)\n"
             "  --reps N     repetitions per timing, the median is kept (default 15)\n"
             "  --size WxH   frame size (default 512x512)\n"
             "  --out DIR    output directory (default .)\n"
@@ -50,6 +51,8 @@ static int parse(int argc, char **argv, bench_options *o)
         const char *v = i + 1 < argc ? argv[i + 1] : NULL;
         if (strcmp(a, "--quick") == 0) {
             o->quick = true;
+        } else if (strcmp(a, "--kernel") == 0) {
+            o->kernel_only = true;
         } else if (strcmp(a, "--reps") == 0 && v) {
             o->reps = atoi(v), i++;
         } else if (strcmp(a, "--size") == 0 && v && sscanf(v, "%dx%d", &o->width, &o->height) == 2) {
@@ -75,7 +78,7 @@ static int parse(int argc, char **argv, bench_options *o)
     return -1;
 }
 
-static void print_tables(const bench_options *o, const bench_results *r)
+static void print_kernel_tables(const bench_options *o, const bench_results *r)
 {
     printf("\nKernel throughput, G vertex.lights/s on one core (%s kernels; median of %d)\n",
            lgl_isa_name(lgl_isa_selected()), o->reps);
@@ -89,7 +92,15 @@ static void print_tables(const bench_options *o, const bench_results *r)
         if (r->kernel_isa[isa][1] > 0)
             printf("| %s | %.3f | %.3f | %.3f |\n", lgl_isa_name((enum lgl_isa)isa), r->kernel_isa[isa][0],
                    r->kernel_isa[isa][1], r->kernel_isa[isa][2]);
+    printf("\nPer-vertex error against the double reference (8 lights), levels max / mean: "
+           "fast %.4f / %.5f, float %.4f / %.5f, double %.4f / %.5f\n",
+           r->vertex_error_max[0], r->vertex_error_mean[0], r->vertex_error_max[1], r->vertex_error_mean[1],
+           r->vertex_error_max[2], r->vertex_error_mean[2]);
+}
 
+static void print_tables(const bench_options *o, const bench_results *r)
+{
+    print_kernel_tables(o, r);
     printf("\nFrames, ms (%dx%d, median of %d, modes interleaved in one run)\n", o->width, o->height, o->reps);
     printf("| scene | vertices | Mesa unlit | Mesa lit | litgl fast | litgl float | litgl double |"
            " litgl float / Mesa lit | litgl unlit | pass-through |\n"
@@ -220,11 +231,15 @@ int main(int argc, char **argv)
            lgl_isa_supported(LGL_ISA_AVX512) ? " avx512" : "", o.reps, o.quick ? ", quick sizes" : "");
     static bench_results r;
     fflush(stdout);
-    if (bench_kernels(&o, &csv, &r) || bench_frames(&o, &csv, &r)) {
+    if (bench_kernels(&o, &csv, &r) || (!o.kernel_only && bench_frames(&o, &csv, &r))) {
         fclose(csv.f);
         return 1;
     }
     fclose(csv.f);
+    if (o.kernel_only) {
+        print_kernel_tables(&o, &r);
+        return 0;
+    }
     print_tables(&o, &r);
     return plot(&o, &r) ? 1 : 0;
 }

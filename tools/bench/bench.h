@@ -21,6 +21,7 @@
 
 typedef struct bench_options {
     bool quick;      /* tiny sizes: the smoke test */
+    bool kernel_only; /* --kernel: the kernel section alone, no frames, no plot */
     int reps;        /* repetitions per timing (median) */
     int width, height;
     const char *out; /* directory for CSV, PNG, the gnuplot script */
