@@ -11,6 +11,8 @@
  * so the scene ambient beside them is the answer (extremes row "huge
  * opposite light colours").  Every expected value is worked out here from
  * the equation. */
+#include <immintrin.h>
+
 #include "test_util.h"
 
 static const double WHITE[4] = {1, 1, 1, 1};
@@ -139,6 +141,29 @@ static void cancelling_huge_terms(void)
     check_all_paths("specular 3e38 and -3e38 cancel beside 0.25", &e, ORIGIN, UP, WHITE, want, sec, NULL, NULL);
 }
 
+/* The fast path flushes subnormal results to zero (MXCSR FTZ) while it
+ * runs; the caller's MXCSR must be as it was afterwards, whatever it was. */
+static void mxcsr_kept(void)
+{
+    lgl_env e;
+    spot_scene(&e);
+    e.normalize = true;
+    const double n[3] = {0, 0, 1};
+    unsigned saved = _mm_getcsr();
+    const unsigned modes[2] = {saved & ~0x8040u, saved | 0x8000u}; /* FTZ and DAZ off; FTZ on */
+    for (int m = 0; m < 2; m++)
+        for (int path = PATH_DOUBLE; path < PATH_COUNT; path++) {
+            lgl_ref_result r;
+            _mm_setcsr(modes[m]);
+            light_vertex(&e, (enum path)path, BELOW, n, WHITE, &r);
+            unsigned after = _mm_getcsr() & ~0x3fu; /* without the exception flags */
+            _mm_setcsr(saved);
+            char what[96];
+            snprintf(what, sizeof what, "MXCSR %#x kept by lgl_light_batch [%s]", modes[m], path_names[path]);
+            check_true(after == (modes[m] & ~0x3fu), what);
+        }
+}
+
 int main(void)
 {
     printf("terms whose factors leave the range, and cancelling huge terms, in the reference and in\n"
@@ -146,5 +171,6 @@ int main(void)
     float_range_products();
     double_range_products();
     cancelling_huge_terms();
+    mxcsr_kept();
     return test_finish("test_range");
 }
