@@ -449,6 +449,26 @@ static void KN(interleave)(const REAL *r, const REAL *g, const REAL *b, const RE
     typedef float v4 __attribute__((vector_size(16)));
     typedef int32_t v4i __attribute__((vector_size(16)));
     int i = 0;
+#if !REAL_DOUBLE && (LGL_VBYTES == 32 || LGL_VBYTES == 64)
+    /* VN vertices at a time in full-width registers: two rounds of
+     * two-source permutes (r,g pairs and b,a pairs, then the quadruples). */
+#if LGL_VBYTES == 64
+    const VI pair_lo = {0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23};
+    const VI quad_lo = {0, 1, 16, 17, 2, 3, 18, 19, 4, 5, 20, 21, 6, 7, 22, 23};
+#else
+    const VI pair_lo = {0, 8, 1, 9, 2, 10, 3, 11};
+    const VI quad_lo = {0, 1, 8, 9, 2, 3, 10, 11};
+#endif
+    const VI pair_hi = pair_lo + VN / 2, quad_hi = quad_lo + VN / 2;
+    for (; i + VN <= n; i += VN) {
+        V R = *(const V *)&r[i], G = *(const V *)&g[i], B = *(const V *)&b[i], A = *(const V *)&a[i];
+        V rg_lo = __builtin_shuffle(R, G, pair_lo), rg_hi = __builtin_shuffle(R, G, pair_hi);
+        V ba_lo = __builtin_shuffle(B, A, pair_lo), ba_hi = __builtin_shuffle(B, A, pair_hi);
+        V o[4] = {__builtin_shuffle(rg_lo, ba_lo, quad_lo), __builtin_shuffle(rg_lo, ba_lo, quad_hi),
+                  __builtin_shuffle(rg_hi, ba_hi, quad_lo), __builtin_shuffle(rg_hi, ba_hi, quad_hi)};
+        memcpy(out + 4 * i, o, sizeof o);
+    }
+#endif
     for (; i + 4 <= n; i += 4) {
 #if REAL_DOUBLE
         typedef double v4d __attribute__((vector_size(32)));
