@@ -355,7 +355,7 @@ static void overlap(const bench_options *o, bench_csv *csv, bench_results *r, fr
 
 /* llvmpipe bins each frame's triangles into blocks it frees when the frame
  * is done; glibc then hands the top of its heap back to the kernel, and the
- * next frame faults it in again page by page -- up to a quarter of a
+ * next frame faults it in again page by page -- up to a fifth of a
  * 1.2 M-vertex frame, falling on whichever mode's allocations happen to sit
  * below the top of the heap, not on the work a mode does.  The frames are
  * measured with freed memory kept (no trimming, blocks up to 32 MiB from
