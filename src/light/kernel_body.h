@@ -4,7 +4,7 @@
  * fast, double), with simd.h giving the vector width.  The includer defines
  *   REAL       float or double
  *   REAL_DOUBLE 0 or 1
- *   PREC_FAST  1 for LGL_PRECISION_FAST (approximate pow, rsqrt, rcp)
+ *   PREC_FAST  1 for LGL_PRECISION_FAST (lower-degree log2/exp2 in the fast path)
  *   KN(x)      the name x suffixed with the instruction set and precision
  *
  * Structure.  Vertices go through in blocks of BLOCK, structure of arrays,
@@ -374,23 +374,13 @@ LGL_INLINE void KN(pow_n)(const V x[PW], REAL e, V r[PW])
     EACH r[k] = acc[k];
 }
 
-#if PREC_FAST && !REAL_DOUBLE
-/* Hardware estimate (12 or 14 bits) and one Newton step: relative error
- * <= 2^-22 or so, float rounding included (test_fast.c measures it). */
-LGL_INLINE V KN(rsqrt)(V x)
-{
-    V y = vf_rsqrt_est(x);
-    return y * (C(1.5) - (C(0.5) * x) * (y * y));
-}
-LGL_INLINE V KN(rcp)(V x)
-{
-    V y = vf_rcp_est(x);
-    return y * (C(2) - x * y);
-}
-#else
+/* IEEE square root and division in every precision.  The fast precision
+ * used the hardware estimates (rsqrt14/rcp14, 12-bit rsqrt/rcp) with one
+ * Newton step; on the AVX-512 machine this was measured on (Zen 5, 8-light
+ * kernel) that was slower than vsqrtps and vdivps, and a bare estimate is
+ * too coarse once a pow of exponent up to 128 amplifies it. */
 LGL_INLINE V KN(rsqrt)(V x) { return C(1) / v_sqrt(x); }
 LGL_INLINE V KN(rcp)(V x) { return C(1) / x; }
-#endif
 
 /* ---- loading and storing a block ------------------------------------------ */
 
@@ -813,18 +803,12 @@ LGL_INLINE void KN(fast_light)(const struct lgl_plan_private *pp, const PLT *pl,
         b->lo[j] = v_min(b->lo[j], len2);
         V inv, att;
         if (ATT) {
-#if PREC_FAST && !REAL_DOUBLE
-            inv = KN(rsqrt)(len2);
-            V den = v_min(C(pl->k[0]) + C(pl->k1w) * (len2 * inv) + C(pl->k2w) * len2, VS(DEN_MAX));
-            att = KN(rcp)(den);
-#else
             /* one division for both 1/|D| and 1/den */
             V len = v_sqrt(len2);
             V den = v_min(C(pl->k[0]) + C(pl->k1w) * len + C(pl->k2w) * len2, VS(DEN_MAX));
             V r = C(1) / (len * den);
             inv = r * den;
             att = r * len;
-#endif
         } else {
             inv = KN(rsqrt)(len2);
             att = VS(pl->att);

@@ -182,9 +182,8 @@ int lgl_plan_light_variant(const lgl_plan *plan, int light);
 
 /* Instruction sets the kernels are built for; lgl_light_batch runs the
  * best one the CPU supports (LITGL_ISA=sse2|avx2|avx512 in the
- * environment caps it, for measurements).  Float and double results are
- * bit-for-bit the same on every one; fast differs by its rsqrt/rcp
- * estimates, within float rounding. */
+ * environment caps it, for measurements).  Results are bit-for-bit the
+ * same on every one, in every precision. */
 enum lgl_isa {
     LGL_ISA_BEST = 0, /* what lgl_light_batch uses */
     LGL_ISA_SSE2 = 1,
