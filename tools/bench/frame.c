@@ -64,17 +64,6 @@ static void material(const float *a, const float *d, const float *s, float shini
     glMaterialf(GL_FRONT, GL_SHININESS, shininess);
 }
 
-static void draw_mesh(const tc_mesh *m)
-{
-    glEnableClientState(GL_VERTEX_ARRAY);
-    glEnableClientState(GL_NORMAL_ARRAY);
-    glVertexPointer(3, GL_FLOAT, 0, m->positions);
-    glNormalPointer(GL_FLOAT, 0, m->normals);
-    glDrawElements(GL_TRIANGLES, (GLsizei)(3 * m->triangle_count), GL_UNSIGNED_INT, m->indices);
-    glDisableClientState(GL_NORMAL_ARRAY);
-    glDisableClientState(GL_VERTEX_ARRAY);
-}
-
 static void common_state(int w, int h, bool lit)
 {
     for (int i = 0; i < 8; i++)
@@ -115,66 +104,17 @@ static void draw_sphere8(const tc_mesh *m, int w, int h, bool lit, bool draw)
     material(a, d, s, (float)mp->shininess);
     glTranslatef(0, 0, -3);
     if (draw)
-        draw_mesh(m);
+        tc_mesh_draw(m, false);
 }
 
-/* The Red Book teapots (the transforms of tools/common/scene.c). */
-static void draw_teapots(const tc_scene *sc, int w, int h, bool lit)
+/* The teapots and the bunny: tools/common/scene.c's lights, projection
+ * and objects, litgl-render's pictures. */
+static void draw_scene(const tc_scene *sc, int w, int h, bool lit)
 {
-    static const GLfloat zero[] = {0, 0, 0, 1}, one[] = {1, 1, 1, 1}, pos[] = {0, 3, 3, 0};
-    static const GLfloat column_x[4] = {2, 6, 10, 14}, row_y[6] = {17, 14, 11, 8, 5, 2};
     common_state(w, h, lit);
-    glLightfv(GL_LIGHT0, GL_AMBIENT, zero);
-    glLightfv(GL_LIGHT0, GL_DIFFUSE, one);
-    glLightfv(GL_LIGHT0, GL_SPECULAR, one);
-    glLightfv(GL_LIGHT0, GL_POSITION, pos);
-    glEnable(GL_LIGHT0);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0, 16, 0, 16.0 * h / w, -10, 10);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    for (size_t i = 0; i < 24 && i < sc->materials.count; i++) {
-        const tc_material *m = &sc->materials.items[i];
-        glPushMatrix();
-        glTranslatef(column_x[i / 6], row_y[i % 6], 0);
-        material(m->ambient, m->diffuse, m->specular, m->shininess);
-        glRotatef(270, 1, 0, 0);
-        glScalef(0.5f, 0.5f, 0.5f);
-        glTranslatef(0, 0, -1.5f);
-        draw_mesh(&sc->mesh);
-        glPopMatrix();
-    }
-}
-
-/* The bunny under a key and a fill light (tools/common/scene.c). */
-static void draw_bunny(const tc_scene *sc, int w, int h, bool lit)
-{
-    static const GLfloat key_d[] = {0.9f, 0.88f, 0.82f, 1}, key_s[] = {0.6f, 0.6f, 0.6f, 1};
-    static const GLfloat key_p[] = {1, 1, 1.5f, 0}, fill_d[] = {0.25f, 0.3f, 0.45f, 1};
-    static const GLfloat none[] = {0, 0, 0, 1}, fill_p[] = {-3, -1.5f, 2, 1};
-    static const GLfloat ma[] = {0.2f, 0.18f, 0.15f, 1}, md[] = {0.8f, 0.72f, 0.6f, 1};
-    static const GLfloat ms[] = {0.35f, 0.35f, 0.35f, 1};
-    common_state(w, h, lit);
-    glLightfv(GL_LIGHT0, GL_DIFFUSE, key_d);
-    glLightfv(GL_LIGHT0, GL_SPECULAR, key_s);
-    glLightfv(GL_LIGHT0, GL_POSITION, key_p);
-    glLightfv(GL_LIGHT1, GL_DIFFUSE, fill_d);
-    glLightfv(GL_LIGHT1, GL_SPECULAR, none);
-    glLightfv(GL_LIGHT1, GL_POSITION, fill_p);
-    glEnable(GL_LIGHT0);
-    glEnable(GL_LIGHT1);
-    double aspect = (double)w / h;
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(-1.05 * aspect, 1.05 * aspect, -1.05, 1.05, -10, 10);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    material(ma, md, ms, 24);
-    float k = 1.0f / sc->half_extent;
-    glScalef(k, k, k);
-    glTranslatef(-sc->center[0], -sc->center[1], -sc->center[2]);
-    draw_mesh(&sc->mesh);
+    tc_scene_rig_apply(tc_scene_rig(sc->kind));
+    tc_scene_projection(sc->kind, w, h);
+    tc_scene_draw(sc, NULL, NULL);
 }
 
 static int make_ctx(frame_ctx *f, int mode, int w, int h)
@@ -203,10 +143,8 @@ static double frame(frame_ctx *f, const scenes *s, int scene, int mode, int w, i
     double t0 = bench_wall();
     if (scene == SCENE_SPHERE8)
         draw_sphere8(&s->sphere, w, h, lit, true);
-    else if (scene == SCENE_TEAPOTS)
-        draw_teapots(&s->teapots, w, h, lit);
     else
-        draw_bunny(&s->bunny, w, h, lit);
+        draw_scene(scene == SCENE_TEAPOTS ? &s->teapots : &s->bunny, w, h, lit);
     glFinish();
     return (bench_wall() - t0) * 1e3;
 }
