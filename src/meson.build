@@ -28,6 +28,7 @@ litgl_sources = files(
   'state/state.c',
   'vertex/draw.c',
   'vertex/gather.c',
+  'vertex/overlap.c',
   'vertex/immediate.c',
   'api/buffers.c',
   'vertex/buffers.c',

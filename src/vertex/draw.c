@@ -9,7 +9,7 @@
 
 /* The soa scratch holds one chunk of vertices at a time, so a lit range of
  * any length needs only a bounded staging area. */
-enum { SOA_COMPONENTS = 11, CHUNK = 1024 };
+enum { SOA_COMPONENTS = 11, CHUNK = LGL_SOA_FLOATS / SOA_COMPONENTS };
 
 bool lgl_vertex_lit(const lgl_context *c)
 {
@@ -80,9 +80,15 @@ bool lgl_scratch_outputs(lgl_context *c, size_t n, lgl_lit_batch *out)
 void lgl_light_range(lgl_context *c, const lgl_lit_source *src, size_t first, size_t count,
                      const lgl_lit_batch *out)
 {
+    /* CHUNK * SOA_COMPONENTS, see lgl_scratch_outputs */
+    lgl_light_range_soa(c, src, first, count, out, c->scratch.soa);
+}
+
+void lgl_light_range_soa(lgl_context *c, const lgl_lit_source *src, size_t first, size_t count,
+                         const lgl_lit_batch *out, float *soa)
+{
     const lgl_plan *plan = current_plan(c);
-    lgl_state *s = &c->st;
-    float *soa = c->scratch.soa; /* CHUNK * SOA_COMPONENTS, see lgl_scratch_outputs */
+    const lgl_state *s = &c->st;
     float *pos[4] = {soa, soa + CHUNK, soa + 2 * CHUNK, soa + 3 * CHUNK};
     float *nrm[3] = {soa + 4 * CHUNK, soa + 5 * CHUNK, soa + 6 * CHUNK};
     float *col[4] = {soa + 7 * CHUNK, soa + 8 * CHUNK, soa + 9 * CHUNK, soa + 10 * CHUNK};
@@ -143,17 +149,26 @@ static const float *rebase(const float *p, size_t first)
     return p ? (const float *)((uintptr_t)p - first * 4 * sizeof(float)) : NULL;
 }
 
-static void draw_range(lgl_context *c, lgl_emit_call *e, const lgl_lit_source *src, size_t first, size_t count)
+/* Light vertices [first, first + count) and emit e, whole or (npieces >= 2,
+ * one-sided lighting) in overlapped pieces. */
+static void draw_range(lgl_context *c, lgl_emit_call *e, const lgl_lit_source *src, size_t first, size_t count,
+                       const lgl_piece *pieces, size_t npieces)
 {
     lgl_lit_batch out;
     if (!lgl_scratch_outputs(c, count, &out))
         return;
-    lgl_light_range(c, src, first, count, &out);
     e->front = rebase(out.front, first);
     e->front_sec = rebase(out.front_secondary, first);
     e->back = rebase(out.back, first);
     e->back_sec = rebase(out.back_secondary, first);
-    lgl_emit_lit(c, e);
+    /* unculled two-sided polygons may be drawn in two culled passes (emit.c),
+     * which pieces would interleave: drawn whole */
+    bool two_pass = out.back && e->mode >= GL_TRIANGLES && !c->st.cull_face;
+    bool overlap = npieces >= 2 && !two_pass;
+    if (!overlap || !lgl_draw_overlapped(c, e, src, first, &out, pieces, npieces)) {
+        lgl_light_range(c, src, first, count, &out);
+        lgl_emit_lit(c, e);
+    }
     atomic_fetch_add(&lgl_statistics.lit_draws, 1);
 }
 
@@ -174,10 +189,19 @@ void lgl_vertex_draw_arrays(lgl_context *c, GLenum mode, GLint first, GLsizei co
     lgl_emit_call e = {.mode = mode, .first = first, .count = count};
     lgl_client_array arrays[3];
     lgl_lit_source src;
-    if (program_source(c, (size_t)first + (size_t)count, arrays, &src))
-        draw_range(c, &e, &src, (size_t)first, (size_t)count);
-    else
+    if (!program_source(c, (size_t)first + (size_t)count, arrays, &src)) {
         unlit(c, &e);
+        return;
+    }
+    lgl_piece pieces[LGL_MAX_PIECES];
+    size_t size = lgl_overlap_piece_size(mode, (size_t)count), npieces = 0;
+    if (size && ((size_t)count + size - 1) / size > LGL_MAX_PIECES)
+        size = 0;
+    for (size_t at = 0; size && at < (size_t)count && npieces < LGL_MAX_PIECES; at += size, npieces++) {
+        size_t n = (size_t)count - at < size ? (size_t)count - at : size;
+        pieces[npieces] = (lgl_piece){.at = at, .count = n, .lo = (size_t)first + at, .hi = (size_t)first + at + n - 1};
+    }
+    draw_range(c, &e, &src, (size_t)first, (size_t)count, pieces, npieces);
 }
 
 void lgl_vertex_draw_elements(lgl_context *c, GLenum mode, GLsizei count, GLenum type, const void *indices)
@@ -190,15 +214,28 @@ void lgl_vertex_draw_elements(lgl_context *c, GLenum mode, GLsizei count, GLenum
         unlit(c, &e);
         return;
     }
-    unsigned lo, hi;
-    lgl_index_range(type, idx, (size_t)count, &lo, &hi);
+    /* the range of each piece (a whole draw is one), and of them all */
+    lgl_piece pieces[LGL_MAX_PIECES];
+    size_t size = lgl_overlap_piece_size(mode, (size_t)count), npieces = 0;
+    if (!size || ((size_t)count + size - 1) / size > LGL_MAX_PIECES)
+        size = (size_t)count;
+    size_t index_size = type == GL_UNSIGNED_BYTE ? 1 : type == GL_UNSIGNED_SHORT ? 2 : 4;
+    unsigned lo = UINT32_MAX, hi = 0;
+    for (size_t at = 0; at < (size_t)count && npieces < LGL_MAX_PIECES; at += size, npieces++) {
+        size_t n = (size_t)count - at < size ? (size_t)count - at : size;
+        unsigned l, h;
+        lgl_index_range(type, (const unsigned char *)idx + at * index_size, n, &l, &h);
+        pieces[npieces] = (lgl_piece){.at = at, .count = n, .lo = l, .hi = h};
+        lo = l < lo ? l : lo;
+        hi = h > hi ? h : hi;
+    }
     e.ranged = true;
     e.start = lo;
     e.end = hi;
     lgl_client_array arrays[3];
     lgl_lit_source src;
     if (program_source(c, (size_t)hi + 1, arrays, &src))
-        draw_range(c, &e, &src, lo, (size_t)hi - lo + 1);
+        draw_range(c, &e, &src, lo, (size_t)hi - lo + 1, pieces, npieces);
     else
         unlit(c, &e);
 }

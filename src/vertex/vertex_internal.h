@@ -44,6 +44,30 @@ typedef struct lgl_lit_source {
  * `first` (out->front[0] is vertex `first`). */
 void lgl_light_range(struct lgl_context *c, const lgl_lit_source *src, size_t first, size_t count,
                      const lgl_lit_batch *out);
+/* lgl_light_range with soa, LGL_SOA_FLOATS floats, as the staging area
+ * instead of the context's (for a second thread; the plan must be
+ * current: lgl_scratch_outputs makes it so). */
+enum { LGL_SOA_FLOATS = 11 * 1024 };
+void lgl_light_range_soa(struct lgl_context *c, const lgl_lit_source *src, size_t first, size_t count,
+                         const lgl_lit_batch *out, float *soa);
+
+/* Overlap (overlap.c).  A piece of a draw: indices (or, for glDrawArrays,
+ * vertices from the draw's first) [at, at + count), reading vertices
+ * [lo, hi]. */
+typedef struct lgl_piece {
+    size_t at, count, lo, hi;
+} lgl_piece;
+enum { LGL_MAX_PIECES = 80 };
+/* The piece length for a lit draw of count vertices or indices in mode, or
+ * 0 when it is drawn whole; at most LGL_MAX_PIECES pieces. */
+size_t lgl_overlap_piece_size(GLenum mode, size_t count);
+/* Light the vertices of out (indexed from first) piece by piece on a second
+ * thread while this one emits e piece by piece.  False, with nothing done,
+ * when the thread cannot be started. */
+struct lgl_emit_call;
+bool lgl_draw_overlapped(struct lgl_context *c, const struct lgl_emit_call *e, const lgl_lit_source *src,
+                         size_t first, const lgl_lit_batch *out, const lgl_piece *pieces, size_t npieces);
+
 /* Room for n lit vertices in the scratch outputs; false when out of memory
  * (GL_OUT_OF_MEMORY has been recorded). */
 bool lgl_scratch_outputs(struct lgl_context *c, size_t n, lgl_lit_batch *out);

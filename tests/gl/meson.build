@@ -10,7 +10,15 @@ foreach t : ['parity', 'state', 'departures', 'dlist', 'attrib', 'pixels', 'sour
     link_with: gl_harness,
     dependencies: gl_test_deps)
   test(t, exe, suite: 'gl', timeout: 300)
+  if t == 'sources'
+    test_sources_exe = exe
+  endif
 endforeach
+
+# Every vertex-source scenario again with every lit draw of independent
+# primitives from 64 vertices on drawn in pieces, lit on a second thread
+# (src/vertex/overlap.c).
+test('sources-overlap', test_sources_exe, suite: 'gl', timeout: 300, env: ['LITGL_OVERLAP=64'])
 
 # The environment variables, each in a process of its own.
 test_env = executable('test_env', 'test_env.c', link_with: gl_harness, dependencies: gl_test_deps)

@@ -68,7 +68,7 @@ def run_rc(cmd, env=None, timeout=120, what=None):
     # meson test's LD_LIBRARY_PATH names build folders: a program must
     # find its libraries the way it would outside the build.
     for k in ("LD_PRELOAD", "LD_LIBRARY_PATH", "LITGL_STATS", "LITGL_BYPASS", "LITGL_CAPTURE",
-              "LITGL_CAPTURE_FRAMES", "LITGL_PRECISION", "LITGL_DEBUG"):
+              "LITGL_CAPTURE_FRAMES", "LITGL_PRECISION", "LITGL_DEBUG", "LITGL_OVERLAP"):
         full_env.pop(k, None)
     full_env.update(env or {})
     shown = " ".join(f"{k}={v}" for k, v in (env or {}).items())
@@ -393,8 +393,10 @@ def t_threads_tsan(e):
     supp = os.path.join(e.source, "tests", "preload", "tsan.supp")
     for api, extra in (("osmesa", []), ("egl", []), ("osmesa", ["--share-buffers"])):
         out, err = run([exe, "--api", api, "--frames", "10"] + extra,
+                       # every lit draw of 64 vertices or more is lit on a
+                       # second thread while the backend draws (overlap.c)
                        env={"TSAN_OPTIONS": f"halt_on_error=1 exitcode=66 second_deadlock_stack=1 "
-                                            f"suppressions={supp}"},
+                                            f"suppressions={supp}", "LITGL_OVERLAP": "64"},
                        expect_rc=None, timeout=600, what=f"two threads, two {api} contexts {extra}, under TSan")
         check("ThreadSanitizer" not in err, f"{api}: ThreadSanitizer reported nothing")
         check("PASS" in out, f"{api}: each thread drew its own picture every time")

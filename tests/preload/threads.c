@@ -51,11 +51,14 @@ static void make_sphere(void)
             }
 }
 
-/* Rewrite the shared buffer and draw it lit, over the scene just drawn. */
+/* Rewrite the shared buffer and draw it lit, over the scene just drawn;
+ * one-sided, so that litgl may light it on a second thread while the
+ * backend draws (LITGL_OVERLAP, src/vertex/overlap.c). */
 static void draw_shared_sphere(const lit_gl *gl, GLuint buffer)
 {
     glBindBuffer(GL_ARRAY_BUFFER, buffer);
     glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof sphere, sphere);
+    gl->LightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
     gl->Enable(GL_LIGHTING);
     gl->EnableClientState(GL_VERTEX_ARRAY);
     gl->EnableClientState(GL_NORMAL_ARRAY);
