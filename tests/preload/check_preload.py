@@ -408,18 +408,19 @@ def t_threads_tsan(e):
 
 def t_litgl_run(e):
     out, _ = run([e.litgl_run, "--help"])
-    for opt in ("--precision", "--stats", "--bypass", "--capture", "--frames", "--debug", "--lib"):
+    for opt in ("--precision", "--stats", "--bypass", "--capture", "--frames", "--overlap", "--debug", "--lib"):
         check(opt in out, f"--help documents {opt}")
     run([e.litgl_run, "--bogus", "true"], expect_rc=125)
     run([e.litgl_run, "--precision", "quad", "true"], expect_rc=125)
+    run([e.litgl_run, "--overlap", "-1", "true"], expect_rc=125)
     run([e.litgl_run, "--lib", "/nonexistent/liblitgl.so", "true"], expect_rc=125)
     out, _ = run([e.litgl_run, "--lib", e.lib, "--print-lib"])
     check(out.strip() == e.lib, "--print-lib names the library")
     out, _ = run([e.litgl_run, "--lib", e.lib, "--stats", "--precision=double", "--bypass", "--capture", "/x",
-                  "--frames", "2-5", "--debug", "--", "sh", "-c",
+                  "--frames", "2-5", "--debug", "--overlap=0", "--", "sh", "-c",
                   "echo $LD_PRELOAD $LITGL_STATS $LITGL_PRECISION $LITGL_BYPASS $LITGL_CAPTURE "
-                  "$LITGL_CAPTURE_FRAMES $LITGL_DEBUG"])
-    check(out.split() == [e.lib, "1", "double", "1", "/x", "2-5", "1"], "each option sets its LITGL_* variable")
+                  "$LITGL_CAPTURE_FRAMES $LITGL_DEBUG $LITGL_OVERLAP"])
+    check(out.split() == [e.lib, "1", "double", "1", "/x", "2-5", "1", "0"], "each option sets its LITGL_* variable")
     # The build's own copy finds the build's library by itself.
     built = os.path.join(e.build, "tools", "litgl-run")
     out, _ = run([built, "--print-lib"])
