@@ -80,6 +80,12 @@ if is_variable('litgl_dep')
     files('litgl-bench.c', 'bench/kernel.c', 'bench/frame.c'),
     dependencies: [litgl_dep, light_dep, tools_common_dep, osmesa_dep, thread_dep, m_dep],
   )
+  # The pass-through probe, with litgl and without (bench/passthrough.sh
+  # counts their instructions per frame under callgrind).
+  executable('bench-passthrough', files('bench/passthrough.c'),
+    dependencies: [litgl_dep, tools_common_dep, osmesa_dep])
+  executable('bench-passthrough-mesa', files('bench/passthrough.c'),
+    dependencies: [tools_common_dep, osmesa_dep])
   test('bench-smoke', find_program('bench/smoke.sh'),
     args: [litgl_bench, meson.current_build_dir() / 'bench-smoke'],
     suite: 'bench', timeout: 600)
