@@ -71,8 +71,8 @@ static unsigned case_departures(const cf_case *c)
     return c->st.color_material && !c->per_vertex_color ? CF_DEP_CM_STALE : 0;
 }
 
-/* Whether a comparison should skip vertex i, face f (and count why). */
-static bool skip(const cf_truth *t, int f, bool mask_departs, cf_stats *out)
+/* Whether vertex i, face f is left out of a comparison (and count why). */
+static bool left_out(const cf_truth *t, int f, bool mask_departs, cf_stats *out)
 {
     if (mask_departs && (t->departs[f] & cf_driver_departures())) {
         out->excluded++;
@@ -106,7 +106,7 @@ void cf_compare_colors(const cf_case *c, const cf_colors *a, const cf_colors *b,
                 bd[k] = b->rgba[i][f][k];
             double d = levels(a->rgba[i][f], bd);
             int tf = c->st.two_side ? f : 0;
-            if (skip(&t, tf, mask_departs, out)) {
+            if (left_out(&t, tf, mask_departs, out)) {
                 unsigned bits = mask_departs ? t.departs[tf] & cf_driver_departures() : 0;
                 for (int bit = 0; bit < 8; bit++)
                     if (bits & (1u << bit)) {
@@ -144,7 +144,7 @@ void cf_compare_ref(const cf_case *c, const cf_colors *a, enum cf_ref ref, bool 
             memcpy(want[1], c->st.two_side ? r.back : r.front, sizeof want[1]);
         }
         for (int f = 0; f < 2; f++) {
-            if (!a->seen[i][f] || skip(&t, c->st.two_side ? f : 0, mask_departs, out))
+            if (!a->seen[i][f] || left_out(&t, c->st.two_side ? f : 0, mask_departs, out))
                 continue;
             cf_stats_add(out, levels(a->rgba[i][f], want[f]));
         }
@@ -158,7 +158,7 @@ void cf_compare_pixels(const cf_case *c, int (*a)[3], int (*b)[3], bool mask_dep
         cf_truth t;
         cf_truth_eval(&c->st, c->mesh.pos + 4 * i, c->mesh.nrm + 3 * i, color_of(c, i), &t);
         t.departs[0] |= case_departures(c);
-        if (a[i][0] < 0 || skip(&t, 0, mask_departs, out))
+        if (a[i][0] < 0 || left_out(&t, 0, mask_departs, out))
             continue;
         double d = 0;
         for (int k = 0; k < 3; k++) {

@@ -51,7 +51,9 @@ static void parse_triangles(const GLfloat *buf, int len, fb *out)
             if (k < 3)
                 p->v[k] = *v;
         }
-        if (nv == 3) /* clipped polygons (more vertices) are rare here: skipped */
+        /* a polygon the clipper cut (more vertices) is compared by its
+         * first three, as both streams clip the same positions alike */
+        if (nv >= 3)
             out->count++;
     }
 }
