@@ -26,7 +26,7 @@ gl_headers_dep = [
   glx_gl_dep.partial_dependency(compile_args: true, includes: true),
 ]
 
-prog_common = files('prog.c', 'lit_scene.c')
+prog_common = files('prog.c', 'lit_scene.c', '../../tools/common/options.c')
 
 preload_programs = {
   'osmesa': [files('osmesa.c', 'direct.c'), [osmesa_dep]],

@@ -2,8 +2,9 @@
 #define _GNU_SOURCE
 #include "prog.h"
 
+#include "../../tools/common/options.h"
+
 #include <dlfcn.h>
-#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,12 +16,11 @@ static int usage_error(const char *what, const char *arg)
     return 2;
 }
 
+/* tools/common/options.c's integer rule, into an int. */
 static bool parse_int(const char *s, int lo, int hi, int *out)
 {
-    char *end;
-    errno = 0;
-    long v = strtol(s, &end, 10);
-    if (end == s || *end || errno || v < lo || v > hi)
+    long v;
+    if (!tc_parse_long(s, lo, hi, &v))
         return false;
     *out = (int)v;
     return true;
