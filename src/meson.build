@@ -37,6 +37,7 @@ litgl_sources = files(
   'vertex/raster.c',
   'api/eval.c',
   'vertex/eval.c',
+  'vertex/sparse.c',
 )
 
 litgl_inc = include_directories('.', 'api', 'backend', 'context', 'dlist', 'state', 'vertex')

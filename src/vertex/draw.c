@@ -229,6 +229,8 @@ void lgl_vertex_draw_elements(lgl_context *c, GLenum mode, GLsizei count, GLenum
         lo = l < lo ? l : lo;
         hi = h > hi ? h : hi;
     }
+    if (lgl_sparse_range((size_t)count, lo, hi) && lgl_sparse_draw(c, mode, (size_t)count, type, idx, hi))
+        return;
     e.ranged = true;
     e.start = lo;
     e.end = hi;

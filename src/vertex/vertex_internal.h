@@ -72,4 +72,13 @@ bool lgl_draw_overlapped(struct lgl_context *c, const struct lgl_emit_call *e, c
  * (GL_OUT_OF_MEMORY has been recorded). */
 bool lgl_scratch_outputs(struct lgl_context *c, size_t n, lgl_lit_batch *out);
 
+/* Sparse index ranges (sparse.c): true when `count` indices spanning
+ * [lo, hi] are far fewer than the range.  lgl_sparse_draw lights and
+ * draws only the referenced vertices; false, with nothing done, when some
+ * enabled array cannot be read there (the caller goes on as for a dense
+ * draw). */
+bool lgl_sparse_range(size_t count, unsigned lo, unsigned hi);
+bool lgl_sparse_draw(struct lgl_context *c, GLenum mode, size_t count, GLenum type, const void *indices,
+                     unsigned hi);
+
 #endif

@@ -27,3 +27,9 @@ test('env-default', test_env, args: ['float', 'lit'], suite: 'gl',
 test('env-precision-double', test_env, args: ['double', 'lit'], suite: 'gl', env: ['LITGL_PRECISION=double'])
 test('env-precision-fast', test_env, args: ['fast', 'lit'], suite: 'gl', env: ['LITGL_PRECISION=fast'])
 test('env-bypass', test_env, args: ['float', 'bypass'], suite: 'gl', env: ['LITGL_BYPASS=1'])
+
+# Hostile input (issue 13): sparse index ranges.
+foreach t : ['sparse']
+  test(t, executable('test_' + t, 'test_' + t + '.c', link_with: gl_harness, dependencies: gl_test_deps),
+    suite: 'gl', timeout: 300)
+endforeach
