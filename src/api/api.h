@@ -5,6 +5,7 @@
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
 #include <GL/glext.h>
+#include <stdint.h>
 
 #include "api_gen.h"
 #include "context.h"
@@ -43,6 +44,13 @@ static inline bool lgl_valid_mode(GLenum mode)
 #define LGL_USHORT_TO_FLOAT(s) ((float)(s) / 65535.0f)
 #define LGL_INT_TO_FLOAT(i) ((float)((2.0 * (double)(i) + 1.0) / 4294967295.0))
 #define LGL_UINT_TO_FLOAT(i) ((float)((double)(i) / 4294967295.0))
-#define LGL_FLOAT_TO_INT(x) ((GLint)(2147483647.0 * (x)))
+/* A float-to-integer cast as Mesa's compiled one answers on x86-64
+ * (cvttsd2si): truncation in range, INT_MIN for NaN and out-of-range
+ * values, where a C cast is undefined. */
+static inline GLint lgl_trunc_to_int(double x)
+{
+    return x >= -2147483648.0 && x < 2147483648.0 ? (GLint)x : INT32_MIN;
+}
+#define LGL_FLOAT_TO_INT(x) lgl_trunc_to_int(2147483647.0 * (x))
 
 #endif

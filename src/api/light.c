@@ -205,7 +205,7 @@ void lgl_h_glGetLightiv(GLenum l, GLenum pname, GLint *params)
     int n;
     if (query(false, l, pname, v, &n))
         for (int i = 0; i < n; i++)
-            params[i] = is_light_color(pname) ? LGL_FLOAT_TO_INT(v[i]) : (GLint)v[i];
+            params[i] = is_light_color(pname) ? LGL_FLOAT_TO_INT(v[i]) : lgl_trunc_to_int(v[i]);
 }
 
 void lgl_h_glGetMaterialfv(GLenum face, GLenum pname, GLfloat *params)

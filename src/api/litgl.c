@@ -21,6 +21,8 @@ GLAPI void APIENTRY litglParameteri(GLenum pname, GLint value)
             lgl_state_error(&c->st, GL_INVALID_OPERATION);
             return;
         }
+        if (lgl_dl_defer_bypass(c, value != 0))
+            return;
         c->bypass = value != 0;
         lgl_backend_sync_bypass(c, c->bypass);
         return;

@@ -134,6 +134,21 @@ static size_t image_bytes(lgl_context *c, long format, long type, long w, long h
            ((size_t)skip_pixels + (size_t)w) * n * s;
 }
 
+/* An evaluator order above GL_MAX_EVAL_ORDER: GL_INVALID_VALUE at once,
+ * while the list is compiled, since copying `order` control points from
+ * an array sized for a valid map would read past it (Mesa alone does and
+ * crashes).  The command is still recorded, with no points, and raises
+ * the error again when the list is executed, as GL does for a bad order. */
+static bool order_too_high(lgl_context *c, long order)
+{
+    GLint max = 0;
+    c->gl.GetIntegerv(GL_MAX_EVAL_ORDER, &max);
+    if (max <= 0 || order <= max)
+        return false;
+    lgl_state_error(&c->st, GL_INVALID_VALUE);
+    return true;
+}
+
 size_t lgl_dl_compsize(lgl_context *c, unsigned command, unsigned param, const long *a)
 {
     (void)param;
@@ -142,13 +157,14 @@ size_t lgl_dl_compsize(lgl_context *c, unsigned command, unsigned param, const l
         return a[0] > 0 ? (size_t)a[0] * list_name_size(a[1]) : 0;
     case LGL_GL_Map1d: case LGL_GL_Map1f: {
         size_t k = map_components(a[0]);
-        if (!k || a[1] < (long)k || a[2] < 1)
+        if (!k || a[1] < (long)k || a[2] < 1 || order_too_high(c, a[2]))
             return 0; /* an error at execution: nothing to copy */
         return ((size_t)(a[2] - 1) * (size_t)a[1] + k) * element_size(command);
     }
     case LGL_GL_Map2d: case LGL_GL_Map2f: {
         size_t k = map_components(a[0]);
-        if (!k || a[1] < (long)k || a[3] < (long)k || a[2] < 1 || a[4] < 1)
+        if (!k || a[1] < (long)k || a[3] < (long)k || a[2] < 1 || a[4] < 1 || order_too_high(c, a[2]) ||
+            order_too_high(c, a[4]))
             return 0;
         return ((size_t)(a[2] - 1) * (size_t)a[1] + (size_t)(a[4] - 1) * (size_t)a[3] + k) * element_size(command);
     }

@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "api.h"
+#include "backend.h"
 #include "dlist.h"
 
 /* ---- spaces of names ---- */
@@ -162,11 +163,35 @@ static void call_list(lgl_context *c, GLuint name)
 
 /* ---- the list commands ---- */
 
+bool lgl_dl_defer_bypass(lgl_context *c, bool on)
+{
+    if (!c->dl.compiling && !(c->bypass && c->dl.backend_compiling))
+        return false;
+    c->dl.bypass_pending = true;
+    c->dl.bypass_next = on;
+    return true;
+}
+
+/* The list is complete: a bypass change made while it was compiled
+ * applies now. */
+static void end_bypass_deferral(lgl_context *c)
+{
+    c->dl.backend_compiling = false;
+    if (!c->dl.bypass_pending)
+        return;
+    c->dl.bypass_pending = false;
+    c->bypass = c->dl.bypass_next;
+    lgl_backend_sync_bypass(c, c->bypass);
+}
+
 void lgl_h_glNewList(GLuint list, GLenum mode)
 {
     lgl_context *c = lgl_cur();
     if (c->bypass) {
         c->gl.NewList(list, mode);
+        GLint compiling = 0;
+        c->gl.GetIntegerv(GL_LIST_INDEX, &compiling);
+        c->dl.backend_compiling = compiling != 0;
         return;
     }
     GLenum err = GL_NO_ERROR;
@@ -197,6 +222,10 @@ void lgl_h_glEndList(void)
     lgl_context *c = lgl_cur();
     if (c->bypass) {
         c->gl.EndList();
+        GLint compiling = 0;
+        c->gl.GetIntegerv(GL_LIST_INDEX, &compiling);
+        if (compiling == 0)
+            end_bypass_deferral(c);
         return;
     }
     if (!c->dl.compiling || c->st.in_begin) {
@@ -220,6 +249,7 @@ void lgl_h_glEndList(void)
         list_unref(l);
     }
     list_unref(old);
+    end_bypass_deferral(c);
 }
 
 void lgl_h_glCallList(GLuint list)
@@ -244,7 +274,7 @@ static bool list_offset(GLenum type, const void *lists, GLsizei i, GLuint *out)
     case GL_UNSIGNED_SHORT: { GLushort v; memcpy(&v, b + 2 * k, 2); *out = v; return true; }
     case GL_INT: { GLint v; memcpy(&v, b + 4 * k, 4); *out = (GLuint)v; return true; }
     case GL_UNSIGNED_INT: { GLuint v; memcpy(&v, b + 4 * k, 4); *out = v; return true; }
-    case GL_FLOAT: { GLfloat v; memcpy(&v, b + 4 * k, 4); *out = (GLuint)(GLint)v; return true; }
+    case GL_FLOAT: { GLfloat v; memcpy(&v, b + 4 * k, 4); *out = (GLuint)lgl_trunc_to_int(v); return true; }
     case GL_2_BYTES: *out = (GLuint)b[2 * k] << 8 | b[2 * k + 1]; return true;
     case GL_3_BYTES: *out = (GLuint)b[3 * k] << 16 | (GLuint)b[3 * k + 1] << 8 | b[3 * k + 2]; return true;
     case GL_4_BYTES:
@@ -349,7 +379,8 @@ void lgl_h_glDeleteLists(GLuint list, GLsizei range)
         list_unref(s->names[j].list);
         j++;
     }
-    memmove(&s->names[i], &s->names[j], (s->count - j) * sizeof *s->names);
+    if (j > i) /* names may still be NULL: memmove wants valid pointers even for 0 bytes */
+        memmove(&s->names[i], &s->names[j], (s->count - j) * sizeof *s->names);
     s->count -= j - i;
     pthread_mutex_unlock(&s->lock);
 }

@@ -46,7 +46,15 @@ typedef struct lgl_dl_state {
     GLuint base;      /* glListBase */
     lgl_dl_space *space;
     GLint saved_unpack_buffer; /* during a replayed image command */
+    /* LITGL_BYPASS set while a list is compiled (by litgl or, bypassed, by
+     * the backend) takes effect after glEndList: the list ends where it
+     * began. */
+    bool backend_compiling, bypass_pending, bypass_next;
 } lgl_dl_state;
+
+/* litglParameteri(LITGL_BYPASS) while a list is compiled: kept for
+ * glEndList (true), or false when no list is being compiled. */
+bool lgl_dl_defer_bypass(struct lgl_context *c, bool on);
 
 /* Records beyond the GL commands. */
 enum {

@@ -12,6 +12,7 @@
  * As in GL (and Mesa), an evaluation changes no current value, and makes
  * no vertex without a vertex map. */
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -301,7 +302,9 @@ void lgl_vertex_eval_point(lgl_context *c, int dims, GLint i, GLint j)
 }
 
 /* glEvalMesh as the specification writes it out (OpenGL 2.1, 5.1): point,
- * line strips along the grid, or (FILL) a quad strip per row. */
+ * line strips along the grid, or (FILL) a quad strip per row.  The loops
+ * count in 64 bits: i2 or j2 = INT_MAX ends there (Mesa's own GLint loop
+ * never ends). */
 void lgl_vertex_eval_mesh(lgl_context *c, int dims, GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2)
 {
     lgl_eval_maps *e = maps(c);
@@ -314,34 +317,34 @@ void lgl_vertex_eval_mesh(lgl_context *c, int dims, GLenum mode, GLint i1, GLint
     e->keep = true;
     if (dims == 1) {
         lgl_vertex_begin(c, mode == GL_POINT ? GL_POINTS : GL_LINE_STRIP);
-        for (GLint i = i1; i <= i2; i++)
-            lgl_vertex_eval_point(c, 1, i, 0);
+        for (int64_t i = i1; i <= i2; i++)
+            lgl_vertex_eval_point(c, 1, (GLint)i, 0);
         lgl_vertex_end(c);
     } else if (mode == GL_POINT) {
         lgl_vertex_begin(c, GL_POINTS);
-        for (GLint j = j1; j <= j2; j++)
-            for (GLint i = i1; i <= i2; i++)
-                lgl_vertex_eval_point(c, 2, i, j);
+        for (int64_t j = j1; j <= j2; j++)
+            for (int64_t i = i1; i <= i2; i++)
+                lgl_vertex_eval_point(c, 2, (GLint)i, (GLint)j);
         lgl_vertex_end(c);
     } else if (mode == GL_LINE) {
-        for (GLint j = j1; j <= j2; j++) {
+        for (int64_t j = j1; j <= j2; j++) {
             lgl_vertex_begin(c, GL_LINE_STRIP);
-            for (GLint i = i1; i <= i2; i++)
-                lgl_vertex_eval_point(c, 2, i, j);
+            for (int64_t i = i1; i <= i2; i++)
+                lgl_vertex_eval_point(c, 2, (GLint)i, (GLint)j);
             lgl_vertex_end(c);
         }
-        for (GLint i = i1; i <= i2; i++) {
+        for (int64_t i = i1; i <= i2; i++) {
             lgl_vertex_begin(c, GL_LINE_STRIP);
-            for (GLint j = j1; j <= j2; j++)
-                lgl_vertex_eval_point(c, 2, i, j);
+            for (int64_t j = j1; j <= j2; j++)
+                lgl_vertex_eval_point(c, 2, (GLint)i, (GLint)j);
             lgl_vertex_end(c);
         }
     } else {
-        for (GLint j = j1; j < j2; j++) {
+        for (int64_t j = j1; j < j2; j++) {
             lgl_vertex_begin(c, GL_QUAD_STRIP);
-            for (GLint i = i1; i <= i2; i++) {
-                lgl_vertex_eval_point(c, 2, i, j);
-                lgl_vertex_eval_point(c, 2, i, j + 1);
+            for (int64_t i = i1; i <= i2; i++) {
+                lgl_vertex_eval_point(c, 2, (GLint)i, (GLint)j);
+                lgl_vertex_eval_point(c, 2, (GLint)i, (GLint)(j + 1));
             }
             lgl_vertex_end(c);
         }

@@ -45,6 +45,8 @@ static bool reserve(lgl_immediate *im, size_t n)
     return true;
 }
 
+static void flush_full_piece(lgl_context *c);
+
 void lgl_vertex_begin(lgl_context *c, GLenum mode)
 {
     lgl_immediate *im = &c->imm;
@@ -82,6 +84,7 @@ void lgl_vertex_vertex(lgl_context *c, float x, float y, float z, float w)
     memcpy(im->col + 4 * i, s->color, 4 * sizeof(float));
     memcpy(im->tex + 4 * i, s->texcoord[0], 4 * sizeof(float));
     lgl_imm_attribs_store(c, i);
+    flush_full_piece(c);
 }
 
 void lgl_vertex_material_event(lgl_context *c, GLenum face, GLenum pname, const double *v, int n)
@@ -145,6 +148,25 @@ static void light_and_emit(lgl_context *c)
                        .back = out.back, .back_sec = out.back_secondary};
     lgl_emit_lit(c, &e);
     atomic_fetch_add(&lgl_statistics.lit_draws, 1);
+}
+
+/* A glBegin/glEnd of independent primitives is lit and drawn in pieces of
+ * IMM_PIECE vertices (a multiple of 1, 2, 3 and 4: whole primitives), so
+ * its buffers stay bounded however long it runs; the pieces are the same
+ * primitives in the same order, with each glMaterial applied at its
+ * vertex.  Strips, loops, fans and polygons stay whole: a boundary would
+ * break their connectivity and restart their line stipple. */
+enum { IMM_PIECE = 12 * 4096 };
+
+static void flush_full_piece(lgl_context *c)
+{
+    lgl_immediate *im = &c->imm;
+    GLenum m = im->mode;
+    if (im->count < IMM_PIECE || !(m == GL_POINTS || m == GL_LINES || m == GL_TRIANGLES || m == GL_QUADS))
+        return;
+    light_and_emit(c);
+    im->count = 0;
+    im->nevents = 0;
 }
 
 void lgl_vertex_end(lgl_context *c)
