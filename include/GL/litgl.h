@@ -18,6 +18,10 @@ extern "C" {
 #define LITGL_PRECISION 0x1F9001 /* LITGL_FAST, LITGL_FLOAT (default), LITGL_DOUBLE */
 #define LITGL_BYPASS 0x1F9002    /* GL_TRUE: forward every call untouched, so the
                                     GL underneath lights (Mesa's own lighting) */
+/* LITGL_BYPASS set between glNewList and glEndList takes effect after
+ * glEndList: the list is completed by whichever compiled it (litgl, or
+ * the GL underneath when bypassed), and litglGetIntegerv answers the old
+ * value until then.  GL_INVALID_OPERATION between glBegin and glEnd. */
 
 #define LITGL_FAST 0x1F9010
 #define LITGL_FLOAT 0x1F9011
