@@ -23,8 +23,23 @@ shared_data = meson.project_source_root() / '..' / 'shared' / 'data'
 
 inc_public = include_directories('include')
 
+# Installed tools find liblitgl (and litgl-compare its helper) relative to
+# themselves, so a staged or moved install works as one in its prefix.
+litgl_up_from_bin = ''
+foreach _ : get_option('bindir').split('/')
+  litgl_up_from_bin += '../'
+endforeach
+litgl_bin_to = {}
+foreach d : ['libdir', 'libexecdir']
+  relative = not get_option(d).startswith('/') and not get_option('bindir').startswith('/')
+  litgl_bin_to += {d: relative ? litgl_up_from_bin + get_option(d) : get_option('prefix') / get_option(d)}
+endforeach
+litgl_install_rpath = litgl_bin_to['libdir'].startswith('/') ? litgl_bin_to['libdir'] : '$ORIGIN/' + litgl_bin_to['libdir']
+
 subdir('src/light')
 subdir('src')
 subdir('tools')
+subdir('packaging')
 subdir('conformance')
+subdir('man')
 subdir('tests')

@@ -59,6 +59,7 @@ litgl_lib = shared_library('litgl',
   link_args: ['-Wl,-Bsymbolic-functions'],
   version: '0.1.0',
   soversion: '0',
+  install: true,
 )
 
 litgl_dep = declare_dependency(

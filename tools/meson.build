@@ -41,6 +41,7 @@ if is_variable('litgl_dep')
   litgl_render = executable('litgl-render',
     files('litgl-render.c'),
     dependencies: [litgl_dep, tools_common_dep, osmesa_dep, dependency('egl')],
+    install: true, install_rpath: litgl_install_rpath,
   )
 endif
 
@@ -66,6 +67,7 @@ if is_variable('litgl_dep')
     files('litgl-demo.c', 'demo/view.c'),
     dependencies: [litgl_dep, demo_controls_dep, tools_common_dep, glfw_dep, gl_dep],
     link_args: ['-Wl,--no-as-needed'],
+    install: true, install_rpath: litgl_install_rpath,
   )
 endif
 
@@ -79,6 +81,7 @@ if is_variable('litgl_dep')
   litgl_bench = executable('litgl-bench',
     files('litgl-bench.c', 'bench/kernel.c', 'bench/frame.c'),
     dependencies: [litgl_dep, light_dep, tools_common_dep, osmesa_dep, thread_dep, m_dep],
+    install: true, install_rpath: litgl_install_rpath,
   )
   # The pass-through probe, with litgl and without (bench/passthrough.sh
   # counts their instructions per frame under callgrind).
@@ -93,4 +96,4 @@ endif
 
 # litgl-run: the LD_PRELOAD wrapper, a shell script.  The build's copy
 # (build/tools/litgl-run) finds the build's library beside it, in ../src.
-configure_file(input: 'litgl-run', output: 'litgl-run', copy: true)
+litgl_run_build = configure_file(input: 'litgl-run', output: 'litgl-run', copy: true)

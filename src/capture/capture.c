@@ -146,7 +146,7 @@ static lgl_capture_write_png_fn load_module(void)
         return w;
     pthread_mutex_lock(&lock);
     w = atomic_load_explicit(&writer, memory_order_acquire);
-    char tried[3][PATH_MAX + 32];
+    char tried[4][PATH_MAX + 32];
     int n = 0;
     const char *env = getenv("LITGL_CAPTURE_MODULE");
     if (env && *env)
@@ -154,6 +154,8 @@ static lgl_capture_write_png_fn load_module(void)
     if (cfg.module_dir[0]) {
         snprintf(tried[n++], sizeof tried[0], "%s/%s", cfg.module_dir, MODULE_NAME);
         snprintf(tried[n++], sizeof tried[0], "%s/capture/%s", cfg.module_dir, MODULE_NAME);
+        /* meson install puts it in litgl's own folder below libdir */
+        snprintf(tried[n++], sizeof tried[0], "%s/litgl/%s", cfg.module_dir, MODULE_NAME);
     }
     for (int i = 0; i < n && !w; i++) {
         void *h = dlopen(tried[i], RTLD_NOW | RTLD_LOCAL);

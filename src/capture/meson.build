@@ -7,4 +7,8 @@ litgl_capture_module = shared_module('litgl-capture',
   files('png.cpp'),
   dependencies: [oiio_dep],
   gnu_symbol_visibility: 'hidden',
+  # Installed beside liblitgl in a folder of litgl's own (capture.c looks
+  # in <liblitgl's folder>/litgl/ too).
+  install: true,
+  install_dir: get_option('libdir') / 'litgl',
 )
