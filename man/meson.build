@@ -7,18 +7,21 @@ man_notes = {
   'litgl-demo': ['The reference data is not installed: the teapots and bunny scenes need --data DIR or LITGL_DATA (see litgl-render(1)).'],
   'litgl-bench': ['The reference data is not installed: the frame section needs --data DIR or LITGL_DATA (see litgl-render(1)).'],
   'litgl-run': [],
+  'litgl-compare': ['Needs apitrace (apitrace, glretrace), an X server (it starts Xvfb when DISPLAY is unset) and gnuplot for the plot.'],
 }
 man_summary = {
   'litgl-run': 'run an unmodified OpenGL program with litgl preloaded',
   'litgl-render': 'render a lit scene headlessly through litgl',
   'litgl-demo': 'a window showing litgl\'s lighting against Mesa\'s',
   'litgl-bench': 'measure litgl\'s lighting against Mesa\'s',
+  'litgl-compare': 'replay a program\'s GL calls on Mesa and on litgl and compare every frame',
 }
 man_command = {
   'litgl-run': [find_program('sh'), litgl_run_build],
   'litgl-render': [litgl_render],
   'litgl-demo': [litgl_demo],
   'litgl-bench': [litgl_bench],
+  'litgl-compare': [python, litgl_compare_build],
 }
 foreach name, summary : man_summary
   note_args = []

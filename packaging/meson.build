@@ -22,3 +22,13 @@ custom_target('litgl-run-installed',
   install_dir: get_option('bindir'),
   install_mode: 'rwxr-xr-x',
 )
+
+custom_target('litgl-compare-installed',
+  input: '../tools/litgl-compare',
+  output: 'litgl-compare',
+  command: [python, install_copy, '@INPUT@', '@OUTPUT@',
+    'INSTALLED_HELPER=' + litgl_bin_to['libexecdir'] / 'litgl' / 'litgl-compare-frames'],
+  install: true,
+  install_dir: get_option('bindir'),
+  install_mode: 'rwxr-xr-x',
+)

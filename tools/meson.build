@@ -97,3 +97,11 @@ endif
 # litgl-run: the LD_PRELOAD wrapper, a shell script.  The build's copy
 # (build/tools/litgl-run) finds the build's library beside it, in ../src.
 litgl_run_build = configure_file(input: 'litgl-run', output: 'litgl-run', copy: true)
+
+# litgl-compare (a Python script: it drives apitrace, glretrace, litgl-run
+# and gnuplot) and its image half litgl-compare-frames (OpenImageIO through
+# common/image.cpp), installed in litgl's own libexec folder.
+litgl_compare_frames = executable('litgl-compare-frames', files('compare/frames.c'),
+  dependencies: [tools_common_dep],
+  install: true, install_dir: get_option('libexecdir') / 'litgl')
+litgl_compare_build = configure_file(input: 'litgl-compare', output: 'litgl-compare', copy: true)
