@@ -394,7 +394,11 @@ static void run_one(const departure *d)
     printf(", \"found\": ");
     cf_json_string(stdout, d->found);
     if (d->api) {
-        /* 30: two GL_LINE(_RESET)_TOKENs of two GL_3D_COLOR vertices. */
+        /* 30: two GL_LINE(_RESET)_TOKENs of two GL_3D_COLOR vertices.
+         * litgl gives Mesa's answer on purpose for all three: the edge
+         * flags are Mesa's rasterization, the two calls Mesa accepts are
+         * accepted by litgl too (README, leniency: litgl never rejects a
+         * call its backend accepts), so each is "inherited". */
         static const int want[4] = {0, GL_INVALID_VALUE, GL_INVALID_ENUM, 2 * (1 + 2 * 7)};
         int m = api_check(d->api, true), l = api_check(d->api, false);
         char bt[32], bm[32], bl[32];
@@ -404,7 +408,7 @@ static void run_one(const departure *d)
                "\"mesa_departs\": %s, \"litgl_right\": %s, \"inherited\": %s",
                api_text(d->api, want[d->api], bt, sizeof bt), api_text(d->api, m, bm, sizeof bm),
                api_text(d->api, l, bl, sizeof bl), m != want[d->api] ? "true" : "false",
-               l == want[d->api] ? "true" : "false", d->api == 3 && l == m ? "true" : "false");
+               l == want[d->api] ? "true" : "false", l == m ? "true" : "false");
         printf(", \"repro\": ");
         cf_json_string(stdout, api_repro[d->api]);
         printf("}\n");

@@ -36,6 +36,7 @@ litgl_sources = files(
   'api/raster.c',
   'vertex/raster.c',
   'api/eval.c',
+  'api/texparam.c',
   'vertex/eval.c',
 )
 

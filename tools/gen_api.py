@@ -114,6 +114,8 @@ NOT_COMPILED = {
 HAND_RECORDED = {
     "glArrayElement", "glDrawArrays", "glDrawElements", "glDrawRangeElements",
     "glMultiDrawArrays", "glMultiDrawElements",
+    # recorded as glTexParameterfv, as Mesa records them (src/api/texparam.c)
+    "glTexParameterf", "glTexParameteri", "glTexParameteriv",
 }
 
 # Compiled commands that read pixels through the unpack pixel-store state:

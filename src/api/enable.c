@@ -7,11 +7,29 @@
  * off (unless bypassed), so that a lit draw is an unlit draw to it. */
 static bool owned_by_litgl(GLenum cap) { return cap == GL_LIGHTING || cap == GL_COLOR_MATERIAL; }
 
+/* The client arrays Mesa's compatibility context also takes through
+ * glEnable/glDisable/glIsEnabled, as glEnableClientState would (README:
+ * leniency kept).  litgl's own arrays must follow, or such a draw would
+ * reach the backend unlit. */
+static bool is_client_array(GLenum cap)
+{
+    switch (cap) {
+    case GL_VERTEX_ARRAY: case GL_NORMAL_ARRAY: case GL_COLOR_ARRAY: case GL_INDEX_ARRAY:
+    case GL_TEXTURE_COORD_ARRAY: case GL_EDGE_FLAG_ARRAY: case GL_FOG_COORD_ARRAY:
+    case GL_SECONDARY_COLOR_ARRAY:
+        return true;
+    default:
+        return false;
+    }
+}
+
 static void set_enable(GLenum cap, bool on)
 {
     lgl_context *c = lgl_cur();
     if (!lgl_api_outside_begin(c))
         return;
+    if (is_client_array(cap))
+        lgl_state_client_state(&c->st, cap, on);
     if (cap >= GL_TEXTURE_GEN_S && cap <= GL_TEXTURE_GEN_Q) {
         /* litgl's two-sided pass-through program cannot do texgen: it
          * needs to know when the program uses it. */
@@ -126,13 +144,20 @@ void lgl_h_glGetDoublev(GLenum pname, GLdouble *data)
         c->gl.GetDoublev(pname, data);
 }
 
-/* litgl's latched error first, then the backend's. */
+/* litgl's latched error first, then the backend's.  Between glBegin and
+ * glEnd it is Mesa's: 0, with GL_INVALID_OPERATION recorded for after
+ * glEnd unless an error is pending already (which stays the first). */
 GLenum lgl_h_glGetError(void)
 {
     lgl_context *c = lgl_cur();
-    if (c->st.in_begin) {
-        /* GetError itself is not allowed between Begin and End. */
-        return GL_INVALID_OPERATION;
+    if (c->st.in_begin && !c->bypass) {
+        if (c->st.error != GL_NO_ERROR)
+            return GL_NO_ERROR;
+        if (!c->imm.buffering)
+            return c->gl.GetError(); /* the backend is inside its glBegin too */
+        GLenum pending = c->gl.GetError();
+        lgl_state_error(&c->st, pending != GL_NO_ERROR ? pending : GL_INVALID_OPERATION);
+        return GL_NO_ERROR;
     }
     GLenum e = c->st.error;
     if (e != GL_NO_ERROR) {

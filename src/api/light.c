@@ -24,12 +24,17 @@ static void to_doubles_i(GLenum pname, int n, const GLint *p, double *v)
         v[i] = i >= n ? 0.0 : is_light_color(pname) ? LGL_INT_TO_FLOAT(p[i]) : (double)p[i];
 }
 
-/* True when the call is valid (or bypassed) and is to be forwarded. */
-static bool light(lgl_context *c, GLenum l, GLenum pname, const double *v, bool scalar)
+/* True when the call is valid (or bypassed) and is to be forwarded.
+ *
+ * The single-value forms (glLightf, glLighti, glLightModelf/i,
+ * glMaterialf/i) take any parameter, as Mesa's do: a vector parameter is
+ * set to (param, 0, 0, 0), the integer forms converted as their vector
+ * forms convert (glMateriali not at all, as in Mesa). */
+static bool light(lgl_context *c, GLenum l, GLenum pname, const double *v)
 {
     if (!lgl_api_outside_begin(c))
         return false;
-    return lgl_api_settle(c, lgl_state_light(&c->st, l, pname, v, scalar));
+    return lgl_api_settle(c, lgl_state_light(&c->st, l, pname, v));
 }
 
 void lgl_h_glLightfv(GLenum l, GLenum pname, const GLfloat *params)
@@ -37,7 +42,7 @@ void lgl_h_glLightfv(GLenum l, GLenum pname, const GLfloat *params)
     lgl_context *c = lgl_cur();
     double v[4];
     to_doubles_f(params ? lgl_light_pname_size(pname) : 0, params, v);
-    if (light(c, l, pname, v, false))
+    if (light(c, l, pname, v))
         c->gl.Lightfv(l, pname, params);
 }
 
@@ -46,7 +51,7 @@ void lgl_h_glLightiv(GLenum l, GLenum pname, const GLint *params)
     lgl_context *c = lgl_cur();
     double v[4];
     to_doubles_i(pname, params ? lgl_light_pname_size(pname) : 0, params, v);
-    if (light(c, l, pname, v, false))
+    if (light(c, l, pname, v))
         c->gl.Lightiv(l, pname, params);
 }
 
@@ -54,25 +59,27 @@ void lgl_h_glLightf(GLenum l, GLenum pname, GLfloat param)
 {
     lgl_context *c = lgl_cur();
     double v[4] = {param, 0, 0, 0};
-    if (light(c, l, pname, v, true))
+    if (light(c, l, pname, v))
         c->gl.Lightf(l, pname, param);
 }
 
 void lgl_h_glLighti(GLenum l, GLenum pname, GLint param)
 {
     lgl_context *c = lgl_cur();
-    double v[4] = {param, 0, 0, 0};
-    if (light(c, l, pname, v, true))
+    const GLint iv[4] = {param, 0, 0, 0};
+    double v[4];
+    to_doubles_i(pname, 4, iv, v);
+    if (light(c, l, pname, v))
         c->gl.Lighti(l, pname, param);
 }
 
 /* ---- light model ---- */
 
-static bool light_model(lgl_context *c, GLenum pname, const double *v, bool scalar)
+static bool light_model(lgl_context *c, GLenum pname, const double *v)
 {
     if (!lgl_api_outside_begin(c))
         return false;
-    return lgl_api_settle(c, lgl_state_light_model(&c->st, pname, v, scalar));
+    return lgl_api_settle(c, lgl_state_light_model(&c->st, pname, v));
 }
 
 void lgl_h_glLightModelfv(GLenum pname, const GLfloat *params)
@@ -80,7 +87,7 @@ void lgl_h_glLightModelfv(GLenum pname, const GLfloat *params)
     lgl_context *c = lgl_cur();
     double v[4];
     to_doubles_f(params ? lgl_light_pname_size(pname) : 0, params, v);
-    if (light_model(c, pname, v, false))
+    if (light_model(c, pname, v))
         c->gl.LightModelfv(pname, params);
 }
 
@@ -89,7 +96,7 @@ void lgl_h_glLightModeliv(GLenum pname, const GLint *params)
     lgl_context *c = lgl_cur();
     double v[4];
     to_doubles_i(pname, params ? lgl_light_pname_size(pname) : 0, params, v);
-    if (light_model(c, pname, v, false))
+    if (light_model(c, pname, v))
         c->gl.LightModeliv(pname, params);
 }
 
@@ -97,33 +104,35 @@ void lgl_h_glLightModelf(GLenum pname, GLfloat param)
 {
     lgl_context *c = lgl_cur();
     double v[4] = {param, 0, 0, 0};
-    if (light_model(c, pname, v, true))
+    if (light_model(c, pname, v))
         c->gl.LightModelf(pname, param);
 }
 
 void lgl_h_glLightModeli(GLenum pname, GLint param)
 {
     lgl_context *c = lgl_cur();
-    double v[4] = {param, 0, 0, 0};
-    if (light_model(c, pname, v, true))
+    const GLint iv[4] = {param, 0, 0, 0};
+    double v[4];
+    to_doubles_i(pname, 4, iv, v);
+    if (light_model(c, pname, v))
         c->gl.LightModeli(pname, param);
 }
 
 /* ---- material: allowed between glBegin and glEnd ---- */
 
 /* Returns true when the call is to be forwarded now. */
-static bool material(lgl_context *c, GLenum face, GLenum pname, const double *v, bool scalar)
+static bool material(lgl_context *c, GLenum face, GLenum pname, const double *v)
 {
     lgl_state *s = &c->st;
     if (s->in_begin && c->imm.buffering) {
-        GLenum err = lgl_state_material_check(face, pname, v, scalar);
+        GLenum err = lgl_state_material_check(face, pname, v);
         if (err != GL_NO_ERROR)
             lgl_state_error(s, err);
         else
             lgl_vertex_material_event(c, face, pname, v, lgl_material_pname_size(pname));
         return false; /* forwarded when the primitive is drawn */
     }
-    return lgl_api_settle(c, lgl_state_material(s, face, pname, v, scalar));
+    return lgl_api_settle(c, lgl_state_material(s, face, pname, v));
 }
 
 void lgl_h_glMaterialfv(GLenum face, GLenum pname, const GLfloat *params)
@@ -131,7 +140,7 @@ void lgl_h_glMaterialfv(GLenum face, GLenum pname, const GLfloat *params)
     lgl_context *c = lgl_cur();
     double v[4];
     to_doubles_f(params ? lgl_material_pname_size(pname) : 0, params, v);
-    if (material(c, face, pname, v, false))
+    if (material(c, face, pname, v))
         c->gl.Materialfv(face, pname, params);
 }
 
@@ -140,24 +149,37 @@ void lgl_h_glMaterialiv(GLenum face, GLenum pname, const GLint *params)
     lgl_context *c = lgl_cur();
     double v[4];
     to_doubles_i(pname, params ? lgl_material_pname_size(pname) : 0, params, v);
-    if (material(c, face, pname, v, false))
+    if (material(c, face, pname, v))
         c->gl.Materialiv(face, pname, params);
 }
 
+/* Mesa's glMaterialf/i read the three values after param from its stack
+ * (uninitialised) for a vector parameter; litgl takes 0 and hands the
+ * backend the same four values, so both keep one material. */
 void lgl_h_glMaterialf(GLenum face, GLenum pname, GLfloat param)
 {
     lgl_context *c = lgl_cur();
     double v[4] = {param, 0, 0, 0};
-    if (material(c, face, pname, v, true))
-        c->gl.Materialf(face, pname, param);
+    const GLfloat fv[4] = {param, 0, 0, 0};
+    if (material(c, face, pname, v)) {
+        if (c->bypass)
+            c->gl.Materialf(face, pname, param);
+        else
+            c->gl.Materialfv(face, pname, fv);
+    }
 }
 
 void lgl_h_glMateriali(GLenum face, GLenum pname, GLint param)
 {
     lgl_context *c = lgl_cur();
     double v[4] = {param, 0, 0, 0};
-    if (material(c, face, pname, v, true))
-        c->gl.Materiali(face, pname, param);
+    const GLfloat fv[4] = {(GLfloat)param, 0, 0, 0};
+    if (material(c, face, pname, v)) {
+        if (c->bypass)
+            c->gl.Materiali(face, pname, param);
+        else
+            c->gl.Materialfv(face, pname, fv);
+    }
 }
 
 void lgl_h_glColorMaterial(GLenum face, GLenum mode)

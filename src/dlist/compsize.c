@@ -104,7 +104,7 @@ static size_t type_size(long type, bool *packed)
  * current unpack state (OpenGL 2.1, 3.6.4 "Unpacking"). */
 static size_t image_bytes(lgl_context *c, long format, long type, long w, long h, long d)
 {
-    if (w <= 0 || h <= 0 || d <= 0)
+    if (w <= 0 || h <= 0 || d <= 0 || lgl_dl_backend_in_begin(c))
         return 0;
     /* An unpack buffer is unbound while the command is recorded (the data
      * is read from it into client memory: lgl_dl_unpack_read). */

@@ -374,8 +374,12 @@ static const GLenum unpack_pnames[] = {
 };
 enum { UNPACK_COUNT = sizeof unpack_pnames / sizeof unpack_pnames[0] };
 
+bool lgl_dl_backend_in_begin(const lgl_context *c) { return c->st.in_begin && !c->imm.buffering; }
+
 void lgl_dl_rec_unpack(lgl_context *c, bool push)
 {
+    if (lgl_dl_backend_in_begin(c))
+        return;
     if (!push) {
         lgl_dl_append(c, LGL_DL_UNPACK_POP, 0);
         return;
@@ -394,8 +398,8 @@ void lgl_dl_rec_unpack(lgl_context *c, bool push)
 GLuint lgl_dl_unpack_buffer(lgl_context *c)
 {
     const lgl_gl_table *gl = &c->gl;
-    if (!gl->BindBuffer || !gl->GetBufferSubData || !gl->GetBufferParameteriv)
-        return 0; /* no buffer objects underneath */
+    if (!gl->BindBuffer || !gl->GetBufferSubData || !gl->GetBufferParameteriv || lgl_dl_backend_in_begin(c))
+        return 0; /* no buffer objects underneath, or no query allowed */
     /* A backend without pixel buffers refuses the query: that error is
      * litgl's, an error the program had pending is kept. */
     GLenum pending = gl->GetError();
@@ -458,6 +462,11 @@ void lgl_dl_replay_special(lgl_context *c, unsigned command, const unsigned char
         GLenum e;
         memcpy(&e, data, sizeof e);
         lgl_state_error(&c->st, e);
+    } else if (c->st.in_begin) {
+        /* The image command between push and pop is not allowed here and
+         * raises GL_INVALID_OPERATION alone; a backend inside its own
+         * glBegin would raise more errors for the pixel-store calls. */
+        return;
     } else if (command == LGL_DL_UNPACK_PUSH) {
         GLint v[UNPACK_COUNT + 1];
         memcpy(v, data, sizeof v);

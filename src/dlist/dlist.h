@@ -76,6 +76,11 @@ GLuint lgl_dl_unpack_buffer(struct lgl_context *c);
 bool lgl_dl_unpack_read(struct lgl_context *c, GLuint buffer, const void **ptr, size_t bytes, void **copy);
 void lgl_dl_unpack_restore(struct lgl_context *c, GLuint buffer, void *copy);
 void lgl_dl_rec_error(struct lgl_context *c, GLenum error);
+/* True while the backend itself is between glBegin and glEnd (a list
+ * compiled and executed around an unlit glBegin): it refuses every query
+ * then, so an image command recorded there (GL_INVALID_OPERATION when it
+ * runs) reads no pixel-store state and keeps no data. */
+bool lgl_dl_backend_in_begin(const struct lgl_context *c);
 void lgl_dl_replay_special(struct lgl_context *c, unsigned command, const unsigned char *data);
 
 /* Context life: a fresh space, or one shared with another context. */

@@ -55,8 +55,9 @@ int lgl_material_pname_size(GLenum pname)
     }
 }
 
-/* "outside [lo,hi]" written so that NaN is outside too. */
-static bool within(double v, double lo, double hi) { return v >= lo && v <= hi; }
+/* "outside [lo,hi]" as Mesa writes it (v < lo || v > hi): NaN is not
+ * outside, so Mesa accepts it, and so does litgl (README, leniency). */
+static bool within(double v, double lo, double hi) { return !(v < lo || v > hi); }
 
 static lgl_light_params *light_for(lgl_state *s, GLenum light)
 {
@@ -65,7 +66,7 @@ static lgl_light_params *light_for(lgl_state *s, GLenum light)
     return &s->env.light[light - GL_LIGHT0];
 }
 
-GLenum lgl_state_light(lgl_state *s, GLenum light, GLenum pname, const double *p, bool scalar)
+GLenum lgl_state_light(lgl_state *s, GLenum light, GLenum pname, const double *p)
 {
     lgl_light_params *l = light_for(s, light);
     if (!l)
@@ -73,8 +74,6 @@ GLenum lgl_state_light(lgl_state *s, GLenum light, GLenum pname, const double *p
     int n = lgl_light_pname_size(pname);
     if (n == 0 || pname == GL_LIGHT_MODEL_AMBIENT || pname == GL_LIGHT_MODEL_LOCAL_VIEWER ||
         pname == GL_LIGHT_MODEL_TWO_SIDE || pname == GL_LIGHT_MODEL_COLOR_CONTROL)
-        return GL_INVALID_ENUM;
-    if (scalar && n != 1)
         return GL_INVALID_ENUM;
     const double *mv = lgl_state_modelview(s);
     switch (pname) {
@@ -103,12 +102,10 @@ GLenum lgl_state_light(lgl_state *s, GLenum light, GLenum pname, const double *p
     return GL_NO_ERROR;
 }
 
-GLenum lgl_state_light_model(lgl_state *s, GLenum pname, const double *p, bool scalar)
+GLenum lgl_state_light_model(lgl_state *s, GLenum pname, const double *p)
 {
     switch (pname) {
     case GL_LIGHT_MODEL_AMBIENT:
-        if (scalar)
-            return GL_INVALID_ENUM;
         copy4(s->env.scene_ambient, p);
         break;
     case GL_LIGHT_MODEL_LOCAL_VIEWER:
@@ -171,11 +168,11 @@ static void set_material(lgl_material_params *m, unsigned params, const double v
     if (params & MAT_SPECULAR) copy4(m->specular, v);
 }
 
-GLenum lgl_state_material(lgl_state *s, GLenum face, GLenum pname, const double *p, bool scalar)
+GLenum lgl_state_material(lgl_state *s, GLenum face, GLenum pname, const double *p)
 {
     int faces = face_mask(face);
     int n = lgl_material_pname_size(pname);
-    if (!faces || n == 0 || (scalar && n != 1))
+    if (!faces || n == 0)
         return GL_INVALID_ENUM;
     if (pname == GL_SHININESS && !within(p[0], 0.0, 128.0))
         return GL_INVALID_VALUE;
@@ -280,10 +277,10 @@ GLenum lgl_state_get_material(const lgl_state *s, GLenum face, GLenum pname, dou
     return GL_NO_ERROR;
 }
 
-GLenum lgl_state_material_check(GLenum face, GLenum pname, const double *p, bool scalar)
+GLenum lgl_state_material_check(GLenum face, GLenum pname, const double *p)
 {
     int n = lgl_material_pname_size(pname);
-    if (!face_mask(face) || n == 0 || (scalar && n != 1))
+    if (!face_mask(face) || n == 0)
         return GL_INVALID_ENUM;
     if (pname == GL_SHININESS && !within(p[0], 0.0, 128.0))
         return GL_INVALID_VALUE;

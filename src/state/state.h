@@ -99,15 +99,15 @@ void lgl_state_free(lgl_state *s);
 /* The error latch: the first error is kept until glGetError reads it. */
 void lgl_state_error(lgl_state *s, GLenum error);
 
-/* Lighting (state/lighting.c). params holds as many values as pname needs;
- * `scalar` is true for the glLightf/glLighti forms, which accept only the
- * scalar parameters. */
-GLenum lgl_state_light(lgl_state *s, GLenum light, GLenum pname, const double *params, bool scalar);
-GLenum lgl_state_light_model(lgl_state *s, GLenum pname, const double *params, bool scalar);
-GLenum lgl_state_material(lgl_state *s, GLenum face, GLenum pname, const double *params, bool scalar);
+/* Lighting (state/lighting.c). params holds four values; a single-value
+ * call (glLightf, ...) passes (param, 0, 0, 0) for any pname, as Mesa
+ * does. */
+GLenum lgl_state_light(lgl_state *s, GLenum light, GLenum pname, const double *params);
+GLenum lgl_state_light_model(lgl_state *s, GLenum pname, const double *params);
+GLenum lgl_state_material(lgl_state *s, GLenum face, GLenum pname, const double *params);
 GLenum lgl_state_color_material(lgl_state *s, GLenum face, GLenum mode);
 /* Validation only, for glMaterial recorded between glBegin and glEnd. */
-GLenum lgl_state_material_check(GLenum face, GLenum pname, const double *params, bool scalar);
+GLenum lgl_state_material_check(GLenum face, GLenum pname, const double *params);
 GLenum lgl_state_get_light(const lgl_state *s, GLenum light, GLenum pname, double *out, int *n);
 GLenum lgl_state_get_material(const lgl_state *s, GLenum face, GLenum pname, double *out, int *n);
 /* The current colour becomes the colour-material parameter(s). */

@@ -109,7 +109,7 @@ void lgl_vertex_material_event(lgl_context *c, GLenum face, GLenum pname, const 
  * mirror of it. */
 static void apply_event(lgl_context *c, const lgl_mat_event *e)
 {
-    lgl_state_material(&c->st, e->face, e->pname, e->v, false);
+    lgl_state_material(&c->st, e->face, e->pname, e->v);
     GLfloat f[4] = {(GLfloat)e->v[0], (GLfloat)e->v[1], (GLfloat)e->v[2], (GLfloat)e->v[3]};
     c->gl.Materialfv(e->face, e->pname, f);
 }

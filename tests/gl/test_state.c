@@ -75,7 +75,6 @@ typedef struct err_case {
 
 static void c_spot_exponent_neg(void) { glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, -1); }
 static void c_spot_exponent_big(void) { glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, 128.5f); }
-static void c_spot_exponent_nan(void) { glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, NAN); }
 static void c_spot_cutoff_91(void) { glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 91); }
 static void c_spot_cutoff_neg(void) { glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, -0.5f); }
 static void c_spot_cutoff_179(void) { glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 179); }
@@ -89,7 +88,6 @@ static void c_shininess_big(void) { glMaterialf(GL_FRONT, GL_SHININESS, 129); }
 static void c_shininess_neg(void) { glMateriali(GL_FRONT_AND_BACK, GL_SHININESS, -1); }
 static void c_bad_light(void) { glLightf(GL_LIGHT0 + 8, GL_SPOT_EXPONENT, 1); }
 static void c_bad_light_pname(void) { glLightf(GL_LIGHT0, GL_SHININESS, 1); }
-static void c_lightf_vector(void) { glLightf(GL_LIGHT0, GL_DIFFUSE, 1); }
 static void c_bad_face(void) { glMaterialf(GL_LEFT, GL_SHININESS, 1); }
 static void c_bad_mat_pname(void) { glMaterialf(GL_FRONT, GL_POSITION, 1); }
 static void c_model_bad(void) { glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_RED); }
@@ -145,10 +143,12 @@ static void c_elements_bad_type(void)
 static void c_vertex_pointer_size(void) { glVertexPointer(5, GL_FLOAT, 0, NULL); }
 static void c_color_pointer_type(void) { glColorPointer(4, GL_RED, 0, NULL); }
 
+/* Two calls the specification rejects and Mesa accepts, NaN spot
+ * exponent and glLightf on a vector parameter, are accepted by litgl as by
+ * Mesa (README): test_leniency compares them with Mesa. */
 static const err_case cases[] = {
     {"spot exponent -1", c_spot_exponent_neg, GL_INVALID_VALUE, false},
     {"spot exponent 128.5", c_spot_exponent_big, GL_INVALID_VALUE, false},
-    {"spot exponent NaN", c_spot_exponent_nan, GL_INVALID_VALUE, true},
     {"spot cutoff 91", c_spot_cutoff_91, GL_INVALID_VALUE, false},
     {"spot cutoff -0.5", c_spot_cutoff_neg, GL_INVALID_VALUE, false},
     {"spot cutoff 179", c_spot_cutoff_179, GL_INVALID_VALUE, false},
@@ -158,7 +158,6 @@ static const err_case cases[] = {
     {"shininess -1", c_shininess_neg, GL_INVALID_VALUE, false},
     {"GL_LIGHT8", c_bad_light, GL_INVALID_ENUM, false},
     {"glLight pname", c_bad_light_pname, GL_INVALID_ENUM, false},
-    {"glLightf with a vector pname", c_lightf_vector, GL_INVALID_ENUM, true},
     {"glMaterial face", c_bad_face, GL_INVALID_ENUM, false},
     {"glMaterial pname", c_bad_mat_pname, GL_INVALID_ENUM, false},
     {"colour control value", c_model_bad, GL_INVALID_ENUM, false},
