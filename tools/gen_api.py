@@ -43,6 +43,21 @@ FEATURES = [
     "GL_VERSION_1_5",
 ]
 
+# The later versions: the backend's compatibility context (Mesa 22.3,
+# llvmpipe: 4.5 compatibility) reaches every command of them, so litgl
+# exports them too, to record the ones GL compiles into display lists.
+LATER_FEATURES = [
+    "GL_VERSION_2_0", "GL_VERSION_2_1", "GL_VERSION_3_0", "GL_VERSION_3_1",
+    "GL_VERSION_3_2", "GL_VERSION_3_3", "GL_VERSION_4_0", "GL_VERSION_4_1",
+    "GL_VERSION_4_2", "GL_VERSION_4_3", "GL_VERSION_4_4", "GL_VERSION_4_5",
+    "GL_VERSION_4_6",
+]
+
+# The extensions the backend advertises: one name a line in
+# backend_extensions.txt next to handled.txt (see its header); an
+# extension gl.xml lacks or gives only to GLES is skipped.
+BACKEND_EXTENSIONS_FILE = "backend_extensions.txt"
+
 # Every command of these extensions (old programs call the suffixed names).
 EXTENSIONS = [
     "GL_ARB_multitexture",
@@ -107,6 +122,65 @@ NOT_COMPILED = {
     "glBufferSubData", "glMapBuffer", "glUnmapBuffer",
     "glGenQueries", "glDeleteQueries",
     "glLockArraysEXT", "glUnlockArraysEXT",
+    "glMapBufferRange", "glFlushMappedBufferRange", "glCopyBufferSubData",
+    "glVertexAttribPointer", "glEnableVertexAttribArray", "glDisableVertexAttribArray",
+    # Mesa runs them as the glDrawArrays/glDrawElements calls they stand
+    # for, and those are compiled.
+    "glMultiModeDrawArraysIBM", "glMultiModeDrawElementsIBM",
+}
+
+# Name prefixes of commands GL executes at once (object names, queries of
+# state, buffer mappings), whatever their version.
+NOT_COMPILED_PREFIXES = ("glGet", "glIs", "glGen", "glDelete", "glCreate",
+                         "glMapBuffer", "glMapNamedBuffer", "glUnmap")
+
+# Commands after GL 1.5 (and the extensions litgl listed before them) are
+# compiled only where Mesa 22.3's compatibility context compiles them (its
+# src/mesa/main/dlist.c and vbo_save: a save_ function or a vertex
+# attribute of its vertex lists); every other one runs at once, as in
+# Mesa.  Regular expressions over the command's name or a name on its
+# alias chain.
+MESA_COMPILED = [
+    r"glUniform(\d.*|Matrix.*)", r"glProgramUniform(\d.*|Matrix.*)",
+    r"glUseProgram(Stages)?", r"glUniformBlockBinding", r"glUniformSubroutinesuiv",
+    r"glPolygonOffsetClamp(EXT)?",
+    r"glBeginConditionalRender(NV)?", r"glEndConditionalRender(NV)?",
+    r"glBeginQuery(Indexed)?(ARB)?", r"glEndQuery(Indexed)?(ARB)?", r"glQueryCounter",
+    r"glPrimitiveRestartNV",
+    r"glStencil(Func|Op|Mask)Separate", r"glBlendEquationSeparate(EXT)?",
+    r"glBlend(Equation|EquationSeparate|Func|FuncSeparate)i(ARB)?",
+    r"glClearBuffer(iv|uiv|fv|fi)", r"glColorMaski", r"glEnablei", r"glDisablei",
+    r"glClipControl", r"glClampColor(ARB)?", r"glBlitFramebuffer(EXT)?",
+    r"glVertexAttrib(I|L)?[1-4]\w*", r"glVertexAttribP[1-4]ui", r"glVertexAttribP[1-4]uiv",
+    r"gl(Vertex|Normal|Color|SecondaryColor|TexCoord|MultiTexCoord)P[1-4]uiv?",
+    r"glProvokingVertex(EXT)?",
+    r"gl(Begin|End|Bind|Pause|Resume)TransformFeedback",
+    r"glDrawTransformFeedback(Stream)?(Instanced)?",
+    r"glClearColorIi(EXT)?", r"glClearColorIui(EXT)?", r"glTexParameterI(iv|uiv)(EXT)?",
+    r"glVertexAttribDivisor(ARB)?", r"glTextureBarrierNV",
+    r"glBindSampler", r"glSamplerParameter(i|f|iv|fv|Iiv|Iuiv)",
+    r"glDispatchCompute", r"glWaitSync",
+    r"glViewport(ArrayvNV|Arrayv|Indexedf|Indexedfv)", r"glScissor(Arrayv|Indexed|Indexedv)",
+    r"glDepthRange(Arrayv|Indexed)", r"glPatchParameter(i|fv)",
+    r"glWindowRectanglesEXT", r"glSubpixelPrecisionBiasNV", r"glConservativeRasterParameter(f|i)NV",
+    r"glMatrix(Load|Mult)(f|d|Transposef|Transposed)EXT", r"glMatrix(Rotate|Scale|Translate)(f|d)EXT",
+    r"glMatrix(LoadIdentity|Ortho|Frustum|Push|Pop)EXT",
+    r"glTextureParameter(f|fv|i|iv|Iiv|Iuiv)EXT", r"glMultiTexParameter(f|fv|i|iv|Iiv|Iuiv)EXT",
+    r"glBindMultiTextureEXT", r"glMultiTexEnv(f|fv|i|iv)EXT",
+    r"glPrimitiveBoundingBox(ARB)?",
+    r"glDrawBuffers(ARB)?", r"glActiveStencilFaceEXT", r"glDepthBoundsEXT",
+    r"glProgramStringARB", r"glBindProgramARB", r"glProgram(Local|Env)Parameter4(f|fv|d|dv)ARB",
+    r"glNamedProgramLocalParameter4(f|fv|d|dv)EXT",
+]
+
+# Draws Mesa's lists cannot hold: compiling one is GL_INVALID_OPERATION at
+# once, and nothing is recorded.
+COMPILE_REFUSED = {
+    "glDrawArraysInstanced", "glDrawElementsInstanced", "glDrawElementsInstancedBaseVertex",
+    "glDrawArraysInstancedBaseInstance", "glDrawElementsInstancedBaseInstance",
+    "glDrawElementsInstancedBaseVertexBaseInstance",
+    "glDrawArraysIndirect", "glDrawElementsIndirect",
+    "glMultiDrawArraysIndirect", "glMultiDrawElementsIndirect",
 }
 
 # Compiled commands whose recorder is written by hand (src/dlist): array
@@ -114,6 +188,7 @@ NOT_COMPILED = {
 HAND_RECORDED = {
     "glArrayElement", "glDrawArrays", "glDrawElements", "glDrawRangeElements",
     "glMultiDrawArrays", "glMultiDrawElements",
+    "glDrawElementsBaseVertex", "glDrawRangeElementsBaseVertex", "glMultiDrawElementsBaseVertex",
 }
 
 # Compiled commands that read pixels through the unpack pixel-store state:
@@ -171,6 +246,12 @@ class Command:
         self.ret = ret          # C return type, "void" for none
         self.params = params    # list of Param
         self.alias = alias      # name of the command it aliases, or None
+        # Set by Api: of GL 1.0-1.5 or the lists before LATER_FEATURES (GL's
+        # own rule of compiled commands applies), the names on its alias
+        # chain (itself first), and whether a list refuses it.
+        self.legacy = True
+        self.chain = [name]
+        self.compile_refused = False
 
     @property
     def member(self):
@@ -194,10 +275,14 @@ class Command:
     def compiled(self):
         """Recorded into a display list being compiled (else executed)."""
         n = self.name
-        if n.startswith("glGet") or n.startswith("glIs"):
+        if n.startswith(NOT_COMPILED_PREFIXES):
             return False
         base = re.sub(r"(ARB|EXT)$", "", n)
-        return n not in NOT_COMPILED and base not in NOT_COMPILED
+        if n in NOT_COMPILED or base in NOT_COMPILED:
+            return False
+        if self.compile_refused or any(a in HAND_RECORDED for a in self.chain):
+            return True
+        return self.legacy or any(re.fullmatch(r, a) for a in self.chain for r in MESA_COMPILED)
 
 
 def tidy_type(text):
@@ -255,14 +340,37 @@ def find_block(root, tag, name):
     sys.exit("gen_api.py: %s %s is not in the registry" % (tag, name))
 
 
-def command_groups(root):
+def read_backend_extensions(path):
+    """The extension names of backend_extensions.txt, or [] without one."""
+    if not path or not os.path.exists(path):
+        return []
+    return read_handled(path)
+
+
+def gl_extension_blocks(root, names):
+    """(name, block) of each extension of names that gl.xml gives to GL."""
+    blocks = {e.get("name"): e for e in root.iter("extension")}
+    out = []
+    for n in names:
+        b = blocks.get(n)
+        if b is not None and "gl" in (b.get("supported") or "").split("|"):
+            out.append((n, b))
+    return out
+
+
+def command_groups(root, backend_extensions=()):
     """[(label, [command names])] in the order of FEATURES, EXTENSIONS,
-    EXTRA_COMMANDS; a command appears once, under its first group."""
+    EXTRA_COMMANDS, LATER_FEATURES, the backend's extensions; a command
+    appears once, under its first group."""
     groups = [(f, required_commands(find_block(root, "feature", f)))
               for f in FEATURES]
     groups += [(e, required_commands(find_block(root, "extension", e)))
                for e in EXTENSIONS]
     groups.append(("extra commands", list(EXTRA_COMMANDS)))
+    groups += [(f, required_commands(find_block(root, "feature", f)))
+               for f in LATER_FEATURES]
+    groups += [(e, required_commands(b))
+               for e, b in gl_extension_blocks(root, backend_extensions)]
     seen = set()
     result = []
     for label, names in groups:
@@ -283,9 +391,15 @@ def core_command_names(root):
     return sorted(set(names))
 
 
-def litgl_command_names(root):
+def litgl_command_names(root, backend_extensions=()):
     """Every command of litgl's set (features, extensions, extras)."""
-    return [n for _, names in command_groups(root) for n in names]
+    return [n for _, names in command_groups(root, backend_extensions) for n in names]
+
+
+def legacy_command_names(root):
+    """The commands of FEATURES, EXTENSIONS and EXTRA_COMMANDS."""
+    return {n for label, names in command_groups(root)[:len(FEATURES) + len(EXTENSIONS) + 1]
+            for n in names}
 
 
 def read_handled(path):
@@ -312,7 +426,9 @@ class Api:
             sys.exit("gen_api.py: %s: not GL commands: %s"
                      % (handled_path, " ".join(unknown)))
 
-        self.groups = command_groups(root)
+        self.backend_extensions = read_backend_extensions(
+            os.path.join(os.path.dirname(handled_path), BACKEND_EXTENSIONS_FILE))
+        self.groups = command_groups(root, self.backend_extensions)
         in_set = {n for _, names in self.groups for n in names}
         # A handled command outside the set still needs a table member, so
         # its hand-written code can reach the backend.
@@ -327,6 +443,19 @@ class Api:
         self.commands = [every[n] for n in self.names]
         self.by_name = {c.name: c for c in self.commands}
         self.every = every
+        legacy = legacy_command_names(root)
+        for c in self.commands:
+            c.legacy = c.name in legacy or c.name in self.handled
+            c.chain = self.alias_chain(c)
+            c.compile_refused = any(a in COMPILE_REFUSED for a in c.chain)
+
+    def alias_chain(self, cmd):
+        """cmd's name, then the names it aliases, in order."""
+        chain, n = [], cmd.name
+        while n and n not in chain:
+            chain.append(n)
+            n = self.every[n].alias if n in self.every else None
+        return chain
 
     def handled_target(self, cmd):
         """For an alias whose target (following alias chains) is handled,
@@ -486,6 +615,13 @@ def x_params(cmd):
                                                for p in cmd.params])
 
 
+def generated_recorder(api, cmd):
+    """A compiled command whose recorder is generated (not hand-written,
+    not refused by lists)."""
+    return (cmd.compiled() and not cmd.compile_refused
+            and not api.alias_target_in(cmd, HAND_RECORDED))
+
+
 def recorder_name(api, cmd):
     """The recorder a compiled command calls: a hand-written one for the
     array draws (and their aliases), else its own generated one."""
@@ -498,7 +634,11 @@ def entry_point(api, cmd):
     unless the list is GL_COMPILE."""
     out = ["GLAPI %s APIENTRY %s(%s)\n{\n    lgl_context *const lgl_c = lgl_cur();\n"
            % (cmd.ret, cmd.name, cmd.param_list(True))]
-    if cmd.compiled():
+    if cmd.compile_refused:
+        out.append("    if (__builtin_expect(lgl_c->dl.compiling, 0)) {\n"
+                   "        lgl_state_error(&lgl_c->st, GL_INVALID_OPERATION); /* as Mesa's lists */\n"
+                   "        %s\n    }\n" % ret_nothing(cmd))
+    elif cmd.compiled():
         out.append("    if (__builtin_expect(lgl_c->dl.compiling, 0)) {\n"
                    "        %s(%s);\n"
                    "        if (!lgl_c->dl.execute)\n            %s\n    }\n"
@@ -555,7 +695,7 @@ typedef struct lgl_context lgl_context;
         out.append("%s lgl_x_%s(%s);\n" % (c.ret, c.member, x_params(c)))
     out.append("\n")
     for c in api.commands:
-        if c.compiled() and not api.alias_target_in(c, HAND_RECORDED):
+        if generated_recorder(api, c):
             out.append("void lgl_dl_rec_%s(%s);\n" % (c.member, x_params(c)))
     for n in sorted(HAND_RECORDED):
         c = api.every[n]
@@ -609,7 +749,9 @@ def length_expr(cmd, pos, kind, count, args, elem):
         a = cmd.params[args[0]].name
         return "(%s > 0 ? (size_t)%s * %d * %s : 0)" % (a, a, count, size)
     vals = ", ".join("(long)%s" % cmd.params[a].name for a in args) or "0"
-    return "lgl_dl_compsize(lgl_c, LGL_GL_%s, %d, (const long[]){%s})" % (cmd.member, pos, vals)
+    # An alias's rule is its target's: compsize.c names the last command
+    # of the alias chain (glTexParameterIivEXT -> glTexParameterIiv).
+    return "lgl_dl_compsize(lgl_c, LGL_GL_%s, %d, (const long[]){%s})" % (cmd.chain[-1][2:], pos, vals)
 
 
 def emit_dlist_gen_c(api):
@@ -635,7 +777,7 @@ static size_t lgl_round8(size_t n) { return (n + 7) & ~(size_t)7; }
 
 """)
     generated = [c for c in api.commands
-                 if c.compiled() and not api.alias_target_in(c, HAND_RECORDED)]
+                 if generated_recorder(api, c)]
     for c in generated:
         ptrs = [(pos, p) for pos, p in enumerate(c.params) if p.is_pointer()]
         out.append("struct lgl_dlr_%s {\n" % c.member)

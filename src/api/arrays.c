@@ -110,6 +110,12 @@ static void client_state(GLenum cap, bool on)
     lgl_context *c = lgl_cur();
     if (!lgl_api_outside_begin(c))
         return;
+    /* NV_primitive_restart's client state is the backend's alone: litgl's
+     * display lists ask it when they record an indexed draw. */
+    if (cap == GL_PRIMITIVE_RESTART_NV) {
+        (on ? c->gl.EnableClientState : c->gl.DisableClientState)(cap);
+        return;
+    }
     if (lgl_api_settle(c, lgl_state_client_state(&c->st, cap, on)))
         (on ? c->gl.EnableClientState : c->gl.DisableClientState)(cap);
 }

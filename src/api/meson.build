@@ -23,6 +23,7 @@ api_gen = custom_target('api_gen',
     files('../../tools/gen_api.py'),
     gl_registry,
     files('handled.txt'),
+    files('backend_extensions.txt'), # read from handled.txt's folder
   ],
   output: [
     'gl_table.h',

@@ -381,8 +381,9 @@ void *lgl_proc_override(const char *name, const void *caller, const char *const 
     void *own = lgl_own_symbol(name);
     if (own)
         lgl_debug("GetProcAddress(%s) -> litgl", name);
-    else
-        lgl_buffers_note_command(name); /* a buffer write litgl will not see? */
+    /* A buffer write litgl will not see?  litgl forwards such commands
+     * (every GL 4.6 command is exported) without following them. */
+    lgl_buffers_note_command(name);
     return own;
 }
 
@@ -418,8 +419,7 @@ LGL_NO_SANITIZE __attribute__((used)) lgl_route lgl_route_dlsym(void *handle, co
     if (!kind || lgl_caller_is_backend(caller))
         return pass;
     void *own = lgl_own_symbol(name);
-    if (!own)
-        lgl_buffers_note_command(name);
+    lgl_buffers_note_command(name); /* exported or not, litgl does not follow it */
     /* Only names the library itself has: a program probing for a command
      * must see the library's answer, not litgl's. */
     void *theirs = own ? real(handle, name) : NULL;

@@ -27,6 +27,20 @@ static size_t values_per_pname(unsigned command, long pname)
         return pname == GL_TEXTURE_BORDER_COLOR || pname == GL_TEXTURE_SWIZZLE_RGBA ? 4 : 1;
     case LGL_GL_PointParameterfv: case LGL_GL_PointParameteriv:
         return pname == GL_POINT_DISTANCE_ATTENUATION ? 3 : 1;
+    case LGL_GL_TexParameterIiv: case LGL_GL_TexParameterIuiv:
+    case LGL_GL_SamplerParameteriv: case LGL_GL_SamplerParameterfv:
+    case LGL_GL_SamplerParameterIiv: case LGL_GL_SamplerParameterIuiv:
+    case LGL_GL_TextureParameterfvEXT: case LGL_GL_TextureParameterivEXT:
+    case LGL_GL_TextureParameterIivEXT: case LGL_GL_TextureParameterIuivEXT:
+    case LGL_GL_MultiTexParameterfvEXT: case LGL_GL_MultiTexParameterivEXT:
+    case LGL_GL_MultiTexParameterIivEXT: case LGL_GL_MultiTexParameterIuivEXT:
+        return pname == GL_TEXTURE_BORDER_COLOR || pname == GL_TEXTURE_SWIZZLE_RGBA ? 4 : 1;
+    case LGL_GL_MultiTexEnvfvEXT: case LGL_GL_MultiTexEnvivEXT:
+        return pname == GL_TEXTURE_ENV_COLOR ? 4 : 1;
+    case LGL_GL_ClearBufferiv: case LGL_GL_ClearBufferuiv: case LGL_GL_ClearBufferfv:
+        return pname == GL_COLOR ? 4 : 1; /* args[0] is the buffer */
+    case LGL_GL_PatchParameterfv:
+        return pname == GL_PATCH_DEFAULT_OUTER_LEVEL ? 4 : 2;
     default:
         return 1;
     }
@@ -162,6 +176,10 @@ size_t lgl_dl_compsize(lgl_context *c, unsigned command, unsigned param, const l
         return image_bytes(c, GL_COLOR_INDEX, GL_BITMAP, a[0], a[1], 1);
     case LGL_GL_PolygonStipple:
         return image_bytes(c, GL_COLOR_INDEX, GL_BITMAP, 32, 32, 1);
+    case LGL_GL_ViewportArrayv: case LGL_GL_ScissorArrayv: /* count rectangles */
+        return a[0] > 0 ? (size_t)a[0] * 4 * 4 : 0;
+    case LGL_GL_DepthRangeArrayv: /* count pairs of doubles */
+        return a[0] > 0 ? (size_t)a[0] * 2 * sizeof(GLdouble) : 0;
     default:
         return values_per_pname(command, a[0]) * element_size(command);
     }

@@ -136,13 +136,31 @@ unsigned char *lgl_dl_append(lgl_context *c, unsigned command, size_t bytes)
 
 /* ---- replay ---- */
 
+static size_t next_record(const lgl_dlist *l, size_t at)
+{
+    uint32_t head[2];
+    memcpy(head, l->data + at, sizeof head);
+    return at + 8 + ((head[1] + 7) & ~(size_t)7);
+}
+
 static void replay(lgl_context *c, lgl_dlist *l)
 {
-    for (size_t at = 0; at < l->size;) {
+    for (size_t at = 0; at < l->size; at = next_record(l, at)) {
         uint32_t head[2];
         memcpy(head, l->data + at, sizeof head);
+        if (head[0] == LGL_DL_DRAW_BEGIN && c->st.in_begin) {
+            /* An array draw between the program's glBegin and glEnd. */
+            lgl_state_error(&c->st, GL_INVALID_OPERATION);
+            while (at < l->size && head[0] != LGL_DL_DRAW_END) {
+                at = next_record(l, at);
+                if (at < l->size)
+                    memcpy(head, l->data + at, sizeof head);
+            }
+            if (at >= l->size)
+                break;
+            continue;
+        }
         lgl_dl_replay_record(c, head[0], l->data + at + 8);
-        at += 8 + ((head[1] + 7) & ~(size_t)7);
     }
 }
 
@@ -451,10 +469,44 @@ void lgl_dl_rec_error(lgl_context *c, GLenum error)
         memcpy(p, &error, sizeof error);
 }
 
+void lgl_dl_rec_draw_mark(lgl_context *c, bool begin)
+{
+    lgl_dl_append(c, begin ? LGL_DL_DRAW_BEGIN : LGL_DL_DRAW_END, 0);
+}
+
+/* Mesa's list of an array draw does not update the current attributes:
+ * they are put back as they were before the draw. */
+static void save_current(lgl_context *c)
+{
+    lgl_dl_state *d = &c->dl;
+    const lgl_state *s = &c->st;
+    memcpy(d->saved_color, s->color, sizeof d->saved_color);
+    memcpy(d->saved_normal, s->normal, sizeof d->saved_normal);
+    memcpy(d->saved_secondary, s->secondary, sizeof d->saved_secondary);
+    int units = s->limits.max_texture_coords < 8 ? s->limits.max_texture_coords : 8;
+    for (int u = 0; u < units; u++)
+        memcpy(d->saved_texcoord[u], s->texcoord[u], sizeof d->saved_texcoord[u]);
+}
+
+static void restore_current(lgl_context *c)
+{
+    lgl_dl_state *d = &c->dl;
+    lgl_x_Color4fv(c, d->saved_color);
+    lgl_x_Normal3fv(c, d->saved_normal);
+    lgl_x_SecondaryColor3fv(c, d->saved_secondary);
+    int units = c->st.limits.max_texture_coords < 8 ? c->st.limits.max_texture_coords : 8;
+    for (int u = 0; u < units; u++)
+        lgl_x_MultiTexCoord4fv(c, GL_TEXTURE0 + (GLenum)u, d->saved_texcoord[u]);
+}
+
 void lgl_dl_replay_special(lgl_context *c, unsigned command, const unsigned char *data)
 {
     const lgl_gl_table *gl = &c->gl;
-    if (command == LGL_DL_ERROR) {
+    if (command == LGL_DL_DRAW_BEGIN) {
+        save_current(c);
+    } else if (command == LGL_DL_DRAW_END) {
+        restore_current(c);
+    } else if (command == LGL_DL_ERROR) {
         GLenum e;
         memcpy(&e, data, sizeof e);
         lgl_state_error(&c->st, e);

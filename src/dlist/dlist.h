@@ -46,6 +46,9 @@ typedef struct lgl_dl_state {
     GLuint base;      /* glListBase */
     lgl_dl_space *space;
     GLint saved_unpack_buffer; /* during a replayed image command */
+    /* The current attributes before a replayed array draw. */
+    float saved_color[4], saved_normal[3], saved_secondary[4];
+    float saved_texcoord[8][4];
 } lgl_dl_state;
 
 /* Records beyond the GL commands. */
@@ -53,6 +56,12 @@ enum {
     LGL_DL_UNPACK_PUSH = 0x10000, /* pixel-store state of the next command */
     LGL_DL_UNPACK_POP,
     LGL_DL_ERROR, /* a GL error GL raises when the list is executed */
+    /* Around the records of one array draw: when the list is called, the
+     * draw inside glBegin/glEnd is GL_INVALID_OPERATION and skipped, and
+     * the current attributes are left as before the draw (as Mesa's
+     * lists leave them). */
+    LGL_DL_DRAW_BEGIN,
+    LGL_DL_DRAW_END,
 };
 
 /* For the generated recorders: room for one record of `bytes` in the list
@@ -76,6 +85,8 @@ GLuint lgl_dl_unpack_buffer(struct lgl_context *c);
 bool lgl_dl_unpack_read(struct lgl_context *c, GLuint buffer, const void **ptr, size_t bytes, void **copy);
 void lgl_dl_unpack_restore(struct lgl_context *c, GLuint buffer, void *copy);
 void lgl_dl_rec_error(struct lgl_context *c, GLenum error);
+/* Record the start or the end of one array draw (LGL_DL_DRAW_BEGIN/END). */
+void lgl_dl_rec_draw_mark(struct lgl_context *c, bool begin);
 void lgl_dl_replay_special(struct lgl_context *c, unsigned command, const unsigned char *data);
 
 /* Context life: a fresh space, or one shared with another context. */

@@ -16,6 +16,7 @@ void lgl_immediate_free(lgl_immediate *im)
     free(im->col);
     free(im->tex);
     free(im->events);
+    free(im->seq);
     lgl_imm_attribs_free(im);
     lgl_buffer_table_unref(im->buffers);
     lgl_eval_free(im->eval);
@@ -54,6 +55,7 @@ void lgl_vertex_begin(lgl_context *c, GLenum mode)
     im->nevents = 0;
     im->varied = 0;
     im->secondary_set = false;
+    im->from_list = c->dl.depth > 0;
     lgl_eval_invalidate(im->eval);
     c->st.in_begin = true;
     if (!im->buffering)
@@ -114,6 +116,28 @@ static void apply_event(lgl_context *c, const lgl_mat_event *e)
     c->gl.Materialfv(e->face, e->pname, f);
 }
 
+/* A list's quads as Mesa's list draws them: glDrawElements over the
+ * vertices in order (llvmpipe splits an indexed quad along the other
+ * diagonal).  Without memory for the indices they stay glDrawArrays. */
+static void list_quads(lgl_immediate *im, lgl_emit_call *e)
+{
+    if (im->seq_cap < im->count) {
+        GLuint *p = realloc(im->seq, im->count * sizeof *p);
+        if (!p)
+            return;
+        for (size_t i = im->seq_cap; i < im->count; i++)
+            p[i] = (GLuint)i;
+        im->seq = p;
+        im->seq_cap = im->count;
+    }
+    e->elements = true;
+    e->type = GL_UNSIGNED_INT;
+    e->indices = im->seq;
+    e->ranged = true;
+    e->start = 0;
+    e->end = (GLuint)(im->count - 1);
+}
+
 static void light_and_emit(lgl_context *c)
 {
     lgl_immediate *im = &c->imm;
@@ -143,6 +167,8 @@ static void light_and_emit(lgl_context *c)
     lgl_emit_call e = {.mode = im->mode, .first = 0, .count = (GLsizei)im->count, .imm = im,
                        .front = out.front, .front_sec = out.front_secondary,
                        .back = out.back, .back_sec = out.back_secondary};
+    if (im->from_list && im->mode == GL_QUADS)
+        list_quads(im, &e);
     lgl_emit_lit(c, &e);
     atomic_fetch_add(&lgl_statistics.lit_draws, 1);
 }

@@ -77,6 +77,12 @@ typedef struct lgl_immediate {
     size_t nevents, cap_events;
     lgl_buffer_table *buffers;
     lgl_eval_maps *eval;
+    /* glBegin replayed from a display list: GL_QUADS are drawn as Mesa
+     * draws a list's quads, indexed (its split of a quad into triangles
+     * differs from immediate mode's), with the indices 0..count-1 in seq. */
+    bool from_list;
+    GLuint *seq;
+    size_t seq_cap;
 } lgl_immediate;
 
 /* Reusable buffers for one lit draw. */

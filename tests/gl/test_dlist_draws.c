@@ -1,0 +1,275 @@
+/* Array draws compiled into display lists keep their meaning, and litgl's
+ * lists give the pixels Mesa's own lists give: primitive restart, base
+ * vertex, the glBegin/glEnd rule when the list is called, the quad split
+ * of a list, and the current attributes a list of array draws leaves.
+ * Run with litgl's lists and lighting and with Mesa's (LITGL_BYPASS),
+ * compared value by value, pixels within one level. */
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include "dlist_compare.h"
+
+/* Through OSMesaGetProcAddress, as a program reaches them (litgl answers
+ * for the commands it exports); via void * for -Wcast-function-type. */
+#define PROC(type, name) type name##_ = (type)(void *)OSMesaGetProcAddress(#name)
+
+/* piglit nv_primitive_restart-dlist (which crashed: the restart index was
+ * read as a vertex index). */
+static const float strip_verts[10 * 2] = {
+    -1.0f, -1.0f, -0.5f, -1.0f, 0.0f, -1.0f, -1.0f, -0.5f, -0.5f, -0.5f,
+    0.0f, -0.5f, -1.0f, 0.0f, -0.5f, 0.0f, 0.0f, 0.0f, -1.0f, -0.5f,
+};
+static const float strip_colors[10 * 3] = {
+    0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 1, 0, 1,
+};
+static const GLuint strip_elts[13] = {3, 0, 4, 1, 5, 2, 9, 6, 3, 7, 4, 8, 5};
+
+static void strip_arrays(void)
+{
+    glVertexPointer(2, GL_FLOAT, 0, strip_verts);
+    glColorPointer(3, GL_FLOAT, 0, strip_colors);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+}
+
+static void s_restart(dc_result *r)
+{
+    PROC(PFNGLPRIMITIVERESTARTINDEXNVPROC, glPrimitiveRestartIndexNV);
+    PROC(PFNGLPRIMITIVERESTARTNVPROC, glPrimitiveRestartNV);
+    PROC(PFNGLPRIMITIVERESTARTINDEXPROC, glPrimitiveRestartIndex);
+    strip_arrays();
+    /* glDrawElements with NV restart on while compiled. */
+    glEnableClientState(GL_PRIMITIVE_RESTART_NV);
+    glPrimitiveRestartIndexNV_(9);
+    glNewList(1, GL_COMPILE);
+    glDrawElements(GL_TRIANGLE_STRIP, 13, GL_UNSIGNED_INT, strip_elts);
+    glEndList();
+    glPrimitiveRestartIndexNV_(0);
+    /* glArrayElement of the restart index inside glBegin/glEnd. */
+    glNewList(2, GL_COMPILE);
+    glBegin(GL_TRIANGLE_STRIP);
+    for (int i = 0; i < 13; i++)
+        glArrayElement(strip_elts[i] == 9 ? 0 : (GLint)strip_elts[i]);
+    glEnd();
+    glEndList();
+    glDisableClientState(GL_PRIMITIVE_RESTART_NV);
+    /* glPrimitiveRestartNV inside glBegin/glEnd. */
+    glNewList(3, GL_COMPILE);
+    glBegin(GL_TRIANGLE_STRIP);
+    for (int i = 0; i < 13; i++) {
+        if (strip_elts[i] == 9)
+            glPrimitiveRestartNV_();
+        else
+            glArrayElement((GLint)strip_elts[i]);
+    }
+    glEnd();
+    glEndList();
+    /* GL 3.1 restart, an index of the short type. */
+    static const GLushort short_elts[13] = {3, 0, 4, 1, 5, 2, 0xfff0, 6, 3, 7, 4, 8, 5};
+    glEnable(GL_PRIMITIVE_RESTART);
+    glPrimitiveRestartIndex_(0xfff0);
+    glNewList(4, GL_COMPILE);
+    glDrawElements(GL_TRIANGLE_STRIP, 13, GL_UNSIGNED_SHORT, short_elts);
+    glEndList();
+    glDisable(GL_PRIMITIVE_RESTART);
+    dc_error(r, "compile error");
+    for (GLuint l = 1; l <= 4; l++) {
+        glClearColor(0.5f, 0.5f, 0.5f, 1);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glLoadIdentity();
+        glTranslatef(0.5f, 0.5f, 0);
+        glCallList(l);
+        dc_image(r, "strip");
+    }
+    dc_error(r, "call error");
+}
+
+/* piglit gl-1.0-dlist-beginend: a list's glDrawArrays called between the
+ * program's glBegin and glEnd is GL_INVALID_OPERATION and draws nothing. */
+static const GLfloat quad_verts[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+
+static void s_begin_end_rule(dc_result *r)
+{
+    glVertexPointer(2, GL_FLOAT, 0, quad_verts);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glNewList(1, GL_COMPILE);
+    glColor3f(0, 1, 0);
+    glVertex2f(-1, -1);
+    glVertex2f(1, -1);
+    glVertex2f(1, 1);
+    glVertex2f(-1, 1);
+    glColor3f(1, 0, 0);
+    glDrawArrays(GL_QUADS, 0, 4);
+    glEndList();
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBegin(GL_QUADS);
+    glCallList(1);
+    glEnd();
+    dc_error(r, "glDrawArrays list inside glBegin");
+    dc_pixel(r, "centre", DC_W / 2, DC_H / 2);
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glNewList(2, GL_COMPILE);
+    glDrawArrays(GL_QUADS, 0, 4);
+    glEndList();
+    glClear(GL_COLOR_BUFFER_BIT);
+    glColor3f(1, 0, 0);
+    glBegin(GL_QUADS);
+    glCallList(2);
+    glEnd();
+    dc_error(r, "glDrawArrays list (no arrays) inside glBegin");
+    dc_pixel(r, "centre", DC_W / 2, DC_H / 2);
+}
+
+/* Base vertex: the indices are offset before the arrays are read. */
+static void s_base_vertex(dc_result *r)
+{
+    PROC(PFNGLDRAWELEMENTSBASEVERTEXPROC, glDrawElementsBaseVertex);
+    PROC(PFNGLDRAWRANGEELEMENTSBASEVERTEXPROC, glDrawRangeElementsBaseVertex);
+    PROC(PFNGLMULTIDRAWELEMENTSBASEVERTEXPROC, glMultiDrawElementsBaseVertex);
+    static const GLfloat verts[8][2] = {{0, 0}, {0, 0}, {0, 0}, {0, 0},
+                                        {-1, -1}, {0, -1}, {0, 0}, {-1, 0}};
+    static const GLubyte idx[4] = {0, 1, 2, 3};
+    glVertexPointer(2, GL_FLOAT, 0, verts);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glNewList(1, GL_COMPILE);
+    glColor3f(1, 1, 0);
+    glDrawElementsBaseVertex_(GL_QUADS, 4, GL_UNSIGNED_BYTE, idx, 4);
+    glTranslatef(1, 0, 0);
+    glColor3f(0, 1, 1);
+    glDrawRangeElementsBaseVertex_(GL_QUADS, 0, 3, 4, GL_UNSIGNED_BYTE, idx, 4);
+    glTranslatef(0, 1, 0);
+    const GLsizei count[1] = {4};
+    const void *idxs[1] = {idx};
+    const GLint base[1] = {4};
+    glColor3f(1, 0, 1);
+    glMultiDrawElementsBaseVertex_(GL_QUADS, count, GL_UNSIGNED_BYTE, idxs, 1, base);
+    glEndList();
+    dc_error(r, "compile error");
+    glClear(GL_COLOR_BUFFER_BIT);
+    glCallList(1);
+    dc_image(r, "base vertex");
+    dc_error(r, "call error");
+}
+
+/* Lit quads in a list: Mesa splits a list's quad along another diagonal
+ * than an immediate-mode one; the lit colours show which. */
+static void lit_view(void)
+{
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(-1, 1, -1, 1, -2, 2);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    const GLfloat pos[4] = {0.3f, 0.2f, 1, 0}, spec[4] = {1, 1, 1, 1};
+    glLightfv(GL_LIGHT0, GL_POSITION, pos);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, spec);
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 10);
+}
+
+static const GLfloat quad_normals[4][3] = {{-0.8f, -0.1f, 0.6f}, {0.9f, 0, 0.4f}, {0, 0.2f, 1}, {0.1f, 0.9f, 0.3f}};
+
+static void lit_quad_immediate(void)
+{
+    glBegin(GL_QUADS);
+    for (int i = 0; i < 4; i++) {
+        glNormal3fv(quad_normals[i]);
+        glVertex2fv(quad_verts[i]);
+    }
+    glEnd();
+}
+
+static void s_lit_quads(dc_result *r)
+{
+    lit_view();
+    glNewList(1, GL_COMPILE);
+    lit_quad_immediate();
+    glEndList();
+    glVertexPointer(2, GL_FLOAT, 0, quad_verts);
+    glNormalPointer(GL_FLOAT, 0, quad_normals);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glNewList(2, GL_COMPILE);
+    glDrawArrays(GL_QUADS, 0, 4);
+    glEndList();
+    glNewList(3, GL_COMPILE);
+    glBegin(GL_QUAD_STRIP);
+    for (int i = 0; i < 4; i++)
+        glArrayElement(i ^ (i >> 1));
+    glEnd();
+    glEndList();
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glDisableClientState(GL_NORMAL_ARRAY);
+    for (GLuint l = 1; l <= 3; l++) {
+        glClear(GL_COLOR_BUFFER_BIT);
+        glCallList(l);
+        dc_image(r, "lit quad from a list");
+    }
+    /* Immediate mode, for reference: litgl already agrees there. */
+    glClear(GL_COLOR_BUFFER_BIT);
+    lit_quad_immediate();
+    dc_image(r, "lit quad, immediate");
+    dc_error(r, "error");
+}
+
+/* A list compiled from glDrawArrays leaves the current normal as it was;
+ * a lit line without a normal of its own then uses that normal. */
+static void s_current_after_arrays(dc_result *r)
+{
+    lit_view();
+    static const GLfloat n[3][3] = {{0, 0, -1}, {0, 0, -1}, {0, 0, -1}};
+    static const GLfloat c[3][4] = {{1, 0, 0, 1}, {1, 0, 0, 1}, {1, 0, 0, 1}};
+    static const GLfloat v[3][2] = {{-1, -1}, {-0.5f, -1}, {-1, -0.5f}};
+    glNormal3f(0, 0, 1);
+    glColor4f(0.2f, 0.9f, 0.3f, 1);
+    glVertexPointer(2, GL_FLOAT, 0, v);
+    glNormalPointer(GL_FLOAT, 0, n);
+    glColorPointer(4, GL_FLOAT, 0, c);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glNewList(1, GL_COMPILE);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glEndList();
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glDisableClientState(GL_NORMAL_ARRAY);
+    glDisableClientState(GL_COLOR_ARRAY);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glCallList(1);
+    GLfloat cur[4];
+    glGetFloatv(GL_CURRENT_NORMAL, cur);
+    dc_put(r, "current normal z", cur[2]);
+    glGetFloatv(GL_CURRENT_COLOR, cur);
+    dc_put(r, "current colour g", cur[1]);
+    glEnable(GL_COLOR_MATERIAL);
+    glBegin(GL_LINES);
+    glVertex2f(-1, 0.5f);
+    glVertex2f(1, 0.5f);
+    glEnd();
+    dc_image(r, "lit line after the list");
+    /* A list of immediate-mode calls does leave its last values current. */
+    glNewList(2, GL_COMPILE);
+    glBegin(GL_POINTS);
+    glNormal3f(0, 1, 0);
+    glVertex2f(5, 5);
+    glEnd();
+    glEndList();
+    glCallList(2);
+    glGetFloatv(GL_CURRENT_NORMAL, cur);
+    dc_put(r, "current normal y after an immediate list", cur[1]);
+    dc_error(r, "error");
+}
+
+int main(int argc, char **argv)
+{
+    dc_only = argc > 1 ? argv[1] : NULL;
+    int bad = 0;
+    bad += dc_compare("primitive restart", s_restart);
+    bad += dc_compare("glBegin/glEnd rule at the call", s_begin_end_rule);
+    bad += dc_compare("base vertex", s_base_vertex);
+    bad += dc_compare("lit quads", s_lit_quads);
+    bad += dc_compare("current attributes after a list of arrays", s_current_after_arrays);
+    return bad ? 1 : 0;
+}
