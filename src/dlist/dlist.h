@@ -50,6 +50,9 @@ typedef struct lgl_dl_state {
      * the backend) takes effect after glEndList: the list ends where it
      * began. */
     bool backend_compiling, bypass_pending, bypass_next;
+    /* The current attributes before a replayed array draw. */
+    float saved_color[4], saved_normal[3], saved_secondary[4];
+    float saved_texcoord[8][4];
 } lgl_dl_state;
 
 /* litglParameteri(LITGL_BYPASS) while a list is compiled: kept for
@@ -61,6 +64,12 @@ enum {
     LGL_DL_UNPACK_PUSH = 0x10000, /* pixel-store state of the next command */
     LGL_DL_UNPACK_POP,
     LGL_DL_ERROR, /* a GL error GL raises when the list is executed */
+    /* Around the records of one array draw: when the list is called, the
+     * draw inside glBegin/glEnd is GL_INVALID_OPERATION and skipped, and
+     * the current attributes are left as before the draw (as Mesa's
+     * lists leave them). */
+    LGL_DL_DRAW_BEGIN,
+    LGL_DL_DRAW_END,
 };
 
 /* For the generated recorders: room for one record of `bytes` in the list
@@ -89,6 +98,8 @@ void lgl_dl_rec_error(struct lgl_context *c, GLenum error);
  * then, so an image command recorded there (GL_INVALID_OPERATION when it
  * runs) reads no pixel-store state and keeps no data. */
 bool lgl_dl_backend_in_begin(const struct lgl_context *c);
+/* Record the start or the end of one array draw (LGL_DL_DRAW_BEGIN/END). */
+void lgl_dl_rec_draw_mark(struct lgl_context *c, bool begin);
 void lgl_dl_replay_special(struct lgl_context *c, unsigned command, const unsigned char *data);
 
 /* Context life: a fresh space, or one shared with another context. */
