@@ -24,6 +24,7 @@ shared_data = meson.project_source_root() / '..' / 'shared' / 'data'
 inc_public = include_directories('include')
 
 subdir('src/light')
+subdir('src/refine')
 subdir('src')
 subdir('tools')
 subdir('conformance')

@@ -37,6 +37,7 @@ litgl_sources = files(
   'vertex/raster.c',
   'api/eval.c',
   'vertex/eval.c',
+  'vertex/refine_draw.c',
 )
 
 litgl_inc = include_directories('.', 'api', 'backend', 'context', 'dlist', 'state', 'vertex')
@@ -54,7 +55,7 @@ subdir('capture')
 litgl_lib = shared_library('litgl',
   litgl_sources, api_gen_sources, api_gen_headers,
   include_directories: [litgl_inc, inc_public],
-  dependencies: [light_dep, dl_dep, thread_dep, winsys_headers_dep],
+  dependencies: [light_dep, refine_dep, dl_dep, thread_dep, winsys_headers_dep],
   gnu_symbol_visibility: 'hidden',
   link_args: ['-Wl,-Bsymbolic-functions'],
   version: '0.1.0',

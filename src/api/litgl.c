@@ -3,6 +3,8 @@
 #include "api.h"
 #include "backend.h"
 
+#include <math.h>
+
 GLAPI void APIENTRY litglParameteri(GLenum pname, GLint value)
 {
     lgl_context *c = lgl_cur();
@@ -24,6 +26,17 @@ GLAPI void APIENTRY litglParameteri(GLenum pname, GLint value)
         c->bypass = value != 0;
         lgl_backend_sync_bypass(c, c->bypass);
         return;
+    case LITGL_SHADING:
+        if (value != LITGL_VERTEX && value != LITGL_ADAPTIVE) {
+            lgl_state_error(&c->st, GL_INVALID_ENUM);
+            return;
+        }
+        c->adaptive = value == LITGL_ADAPTIVE;
+        return;
+    case LITGL_TOLERANCE:
+    case LITGL_REFINE_BUDGET:
+        litglParameterf(pname, (GLfloat)value);
+        return;
     default:
         lgl_state_error(&c->st, GL_INVALID_ENUM);
     }
@@ -41,6 +54,15 @@ GLAPI void APIENTRY litglGetIntegerv(GLenum pname, GLint *value)
     case LITGL_BYPASS:
         *value = c->bypass ? GL_TRUE : GL_FALSE;
         return;
+    case LITGL_SHADING:
+        *value = c->adaptive ? LITGL_ADAPTIVE : LITGL_VERTEX;
+        return;
+    case LITGL_TOLERANCE:
+        *value = (GLint)lroundf(c->tolerance);
+        return;
+    case LITGL_REFINE_BUDGET:
+        *value = (GLint)lroundf(c->refine_budget);
+        return;
     default:
         lgl_state_error(&c->st, GL_INVALID_ENUM);
     }
@@ -52,6 +74,55 @@ GLAPI void APIENTRY litglGetInteger64v(GLenum pname, long long *value)
     case LITGL_LIT_VERTICES: *value = (long long)atomic_load(&lgl_statistics.lit_vertices); return;
     case LITGL_LIT_DRAWS: *value = (long long)atomic_load(&lgl_statistics.lit_draws); return;
     case LITGL_FORWARDED_DRAWS: *value = (long long)atomic_load(&lgl_statistics.forwarded_draws); return;
+    case LITGL_REFINED_VERTICES: *value = (long long)atomic_load(&lgl_statistics.refined_vertices); return;
     default: lgl_state_error(&lgl_cur()->st, GL_INVALID_ENUM);
+    }
+}
+
+/* The tolerance must be positive, the budget not negative; both finite. */
+GLAPI void APIENTRY litglParameterf(GLenum pname, GLfloat value)
+{
+    lgl_context *c = lgl_cur();
+    switch (pname) {
+    case LITGL_TOLERANCE:
+        if (!isfinite(value) || !(value > 0)) {
+            lgl_state_error(&c->st, GL_INVALID_VALUE);
+            return;
+        }
+        c->tolerance = value;
+        return;
+    case LITGL_REFINE_BUDGET:
+        if (!isfinite(value) || !(value >= 0)) {
+            lgl_state_error(&c->st, GL_INVALID_VALUE);
+            return;
+        }
+        c->refine_budget = value;
+        return;
+    case LITGL_PRECISION:
+    case LITGL_BYPASS:
+    case LITGL_SHADING:
+        litglParameteri(pname, (GLint)value);
+        return;
+    default:
+        lgl_state_error(&c->st, GL_INVALID_ENUM);
+    }
+}
+
+GLAPI void APIENTRY litglGetFloatv(GLenum pname, GLfloat *value)
+{
+    lgl_context *c = lgl_cur();
+    switch (pname) {
+    case LITGL_TOLERANCE: *value = c->tolerance; return;
+    case LITGL_REFINE_BUDGET: *value = c->refine_budget; return;
+    case LITGL_PRECISION:
+    case LITGL_BYPASS:
+    case LITGL_SHADING: {
+        GLint v = 0;
+        litglGetIntegerv(pname, &v);
+        *value = (GLfloat)v;
+        return;
+    }
+    default:
+        lgl_state_error(&c->st, GL_INVALID_ENUM);
     }
 }

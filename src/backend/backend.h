@@ -16,6 +16,8 @@ typedef struct lgl_emit_call {
     GLsizei count;
     GLenum type;          /* DrawElements */
     const void *indices;  /* DrawElements */
+    /* indices is litgl's memory, read with no element buffer bound */
+    bool client_indices;
     /* DrawElements: when ranged, start and end are the smallest and largest
      * index, so the backend draws with glDrawRangeElements and need not scan
      * the indices again for the vertices to read (litgl has). */

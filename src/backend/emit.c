@@ -174,6 +174,9 @@ void lgl_emit_lit(lgl_context *c, const lgl_emit_call *e)
         gl->UnlockArraysEXT();
     binder b = {.gl = gl, .bound = s->buffer_binding.array};
     bind_to(&b, 0);
+    bool unbind_elements = e->client_indices && s->buffer_binding.element;
+    if (unbind_elements)
+        gl->BindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
     if (e->imm)
         bind_immediate(gl, s, e->imm);
     set_client(gl, GL_COLOR_ARRAY, true);
@@ -200,6 +203,8 @@ void lgl_emit_lit(lgl_context *c, const lgl_emit_call *e)
     if (e->imm)
         unbind_immediate(&b, s, e->imm);
     bind_to(&b, s->buffer_binding.array);
+    if (unbind_elements)
+        gl->BindBuffer(GL_ELEMENT_ARRAY_BUFFER, s->buffer_binding.element);
     if (s->array_lock.locked)
         gl->LockArraysEXT(s->array_lock.first, s->array_lock.count);
 }

@@ -94,6 +94,7 @@ static void make_ready(lgl_context *c)
     }
     c->precision = precision_from_env();
     c->bypass = env_flag("LITGL_BYPASS");
+    lgl_refine_controls_from_env(&c->adaptive, &c->tolerance, &c->refine_budget);
     c->plan_serial = 0;
     c->ready = true;
 }
@@ -226,6 +227,7 @@ static void context_free(lgl_context *c)
     lgl_dl_fini(&c->dl);
     lgl_immediate_free(&c->imm);
     lgl_scratch_free(&c->scratch);
+    lgl_refine_scratch_free(&c->refine);
     free(c);
 }
 
@@ -313,10 +315,11 @@ const lgl_gl_table *lgl_forward_table(void) { return &lgl_cur()->gl; }
 
 static void print_stats(void)
 {
-    fprintf(stderr, "litgl stats: lit_vertices=%llu lit_draws=%llu forwarded_draws=%llu\n",
+    fprintf(stderr, "litgl stats: lit_vertices=%llu lit_draws=%llu forwarded_draws=%llu refined_vertices=%llu\n",
             (unsigned long long)atomic_load(&lgl_statistics.lit_vertices),
             (unsigned long long)atomic_load(&lgl_statistics.lit_draws),
-            (unsigned long long)atomic_load(&lgl_statistics.forwarded_draws));
+            (unsigned long long)atomic_load(&lgl_statistics.forwarded_draws),
+            (unsigned long long)atomic_load(&lgl_statistics.refined_vertices));
 }
 
 __attribute__((constructor)) static void register_stats(void)

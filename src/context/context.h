@@ -51,6 +51,11 @@ typedef struct lgl_context {
     lgl_twoside twoside;
     lgl_plan plan;
     uint64_t plan_serial; /* st.lighting_serial the plan was built from */
+    /* Adaptive shading (LITGL_SHADING, LITGL_TOLERANCE, LITGL_REFINE_BUDGET)
+     * and its scratch (src/vertex/refine_draw.c). */
+    bool adaptive;
+    float tolerance, refine_budget;
+    lgl_refine_scratch refine;
     struct lgl_context *next;
 } lgl_context;
 
@@ -97,6 +102,7 @@ void *lgl_context_proc(const lgl_context *c, const char *name);
 /* Process-wide statistics. */
 typedef struct lgl_stats {
     atomic_ullong lit_vertices, lit_draws, forwarded_draws;
+    atomic_ullong refined_vertices; /* vertices adaptive shading added */
 } lgl_stats;
 extern lgl_stats lgl_statistics;
 

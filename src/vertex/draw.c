@@ -167,7 +167,7 @@ static void draw_range(lgl_context *c, lgl_emit_call *e, const lgl_lit_source *s
     bool overlap = npieces >= 2 && !two_pass;
     if (!overlap || !lgl_draw_overlapped(c, e, src, first, &out, pieces, npieces)) {
         lgl_light_range(c, src, first, count, &out);
-        lgl_emit_lit(c, e);
+        lgl_vertex_emit(c, e);
     }
     atomic_fetch_add(&lgl_statistics.lit_draws, 1);
 }

@@ -143,7 +143,7 @@ static void light_and_emit(lgl_context *c)
     lgl_emit_call e = {.mode = im->mode, .first = 0, .count = (GLsizei)im->count, .imm = im,
                        .front = out.front, .front_sec = out.front_secondary,
                        .back = out.back, .back_sec = out.back_secondary};
-    lgl_emit_lit(c, &e);
+    lgl_vertex_emit(c, &e);
     atomic_fetch_add(&lgl_statistics.lit_draws, 1);
 }
 

@@ -207,7 +207,7 @@ bool lgl_draw_overlapped(lgl_context *c, const lgl_emit_call *e, const lgl_lit_s
         } else {
             piece.first = e->first + (GLint)pieces[p].at;
         }
-        lgl_emit_lit(c, &piece);
+        lgl_vertex_emit(c, &piece);
     }
     pthread_join(worker, NULL);
     pthread_cond_destroy(&a->lit);

@@ -12,6 +12,7 @@
 #include <stddef.h>
 
 #include "light.h"
+#include "refine.h"
 #include "state.h"
 
 struct lgl_context;
@@ -87,6 +88,24 @@ typedef struct lgl_scratch {
 } lgl_scratch;
 
 enum { LGL_VARIED_FOG = 1u << 16, LGL_VARIED_EDGE = 1u << 17 };
+
+/* Adaptive shading's memory for one context (refine_draw.c). */
+typedef struct lgl_refine_scratch {
+    lgl_refine_mesh mesh;
+    lgl_refine_work *work;
+    unsigned *tris;
+    size_t tri_cap;
+} lgl_refine_scratch;
+void lgl_refine_scratch_free(lgl_refine_scratch *r);
+/* The controls' defaults, then LITGL_SHADING, LITGL_TOLERANCE and
+ * LITGL_REFINE_BUDGET from the environment (a bad value is reported and
+ * the default kept). */
+enum { LGL_DEFAULT_TOLERANCE = 2, LGL_DEFAULT_REFINE_BUDGET = 64 };
+void lgl_refine_controls_from_env(bool *adaptive, float *tolerance, float *budget);
+/* Where every lit draw reaches the backend: lgl_emit_lit, after adaptive
+ * shading has refined it when it applies (refine_draw.c). */
+struct lgl_emit_call;
+void lgl_vertex_emit(struct lgl_context *c, const struct lgl_emit_call *e);
 
 void lgl_immediate_free(lgl_immediate *im);
 void lgl_scratch_free(lgl_scratch *sc);

@@ -1,0 +1,306 @@
+/* Adaptive shading's place in the draw path: every lit draw reaches the
+ * backend through lgl_vertex_emit, which, when adaptive shading is on and
+ * applies, gathers the draw's vertices with every attribute, has src/refine
+ * refine its triangles, and emits the refined triangles instead. */
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "backend.h"
+#include "context.h"
+#include "vertex_internal.h"
+
+enum { GATHER_CHUNK = 1024 };
+
+/* The screen-space floor: no refined piece shorter than this, in pixels,
+ * after projection with litgl's matrices and the backend's viewport. */
+#define LGL_REFINE_MIN_PIXELS 0.5
+
+static bool parse_positive(const char *name, const char *v, bool zero_ok, float *out)
+{
+    char *end;
+    double d = strtod(v, &end);
+    if (end == v || *end || !isfinite(d) || d < 0 || (d == 0 && !zero_ok) || d > 1e30) {
+        fprintf(stderr, "litgl: %s=%s is not a %s number; using %g\n", name, v, zero_ok ? "non-negative" : "positive",
+                *out);
+        return false;
+    }
+    *out = (float)d;
+    return true;
+}
+
+void lgl_refine_controls_from_env(bool *adaptive, float *tolerance, float *budget)
+{
+    *adaptive = false;
+    *tolerance = LGL_DEFAULT_TOLERANCE;
+    *budget = LGL_DEFAULT_REFINE_BUDGET;
+    const char *v = getenv("LITGL_SHADING");
+    if (v && *v) {
+        if (strcmp(v, "adaptive") == 0)
+            *adaptive = true;
+        else if (strcmp(v, "vertex") != 0)
+            fprintf(stderr, "litgl: LITGL_SHADING=%s is not vertex or adaptive; using vertex\n", v);
+    }
+    if ((v = getenv("LITGL_TOLERANCE")) && *v)
+        parse_positive("LITGL_TOLERANCE", v, false, tolerance);
+    if ((v = getenv("LITGL_REFINE_BUDGET")) && *v)
+        parse_positive("LITGL_REFINE_BUDGET", v, true, budget);
+}
+
+void lgl_refine_scratch_free(lgl_refine_scratch *r)
+{
+    lgl_refine_mesh_free(&r->mesh);
+    lgl_refine_work_free(r->work);
+    free(r->tris);
+    memset(r, 0, sizeof *r);
+}
+
+/* Refinement steps aside where it would change what the program observes
+ * (feedback and selection, polygon modes other than fill, whose edges and
+ * points would multiply), where it has nothing to do (flat shading), where
+ * the draw is a later pass over depth laid down before (GL_EQUAL: the
+ * original triangles match that depth, refined ones only to rounding), and
+ * where glMaterial changed between the vertices (each vertex was lit with
+ * its own material; new ones would have none). */
+static bool refinement_applies(lgl_context *c, const lgl_emit_call *e)
+{
+    if (!c->adaptive || e->mode < GL_TRIANGLES || e->mode > GL_POLYGON || (e->imm && e->imm->nevents > 0))
+        return false;
+    const lgl_gl_table *gl = &c->gl;
+    GLint v[2] = {0, 0};
+    gl->GetIntegerv(GL_RENDER_MODE, v);
+    if (v[0] != GL_RENDER)
+        return false;
+    gl->GetIntegerv(GL_SHADE_MODEL, v);
+    if (v[0] == GL_FLAT)
+        return false;
+    gl->GetIntegerv(GL_POLYGON_MODE, v);
+    if (v[0] != GL_FILL || v[1] != GL_FILL)
+        return false;
+    if (gl->IsEnabled(GL_DEPTH_TEST)) {
+        gl->GetIntegerv(GL_DEPTH_FUNC, v);
+        if (v[0] == GL_EQUAL)
+            return false;
+    }
+    return true;
+}
+
+/* The channels of the refinement mesh: position, normal, colour, texture
+ * unit 0, the other units that vary, the fog coordinate when it varies. */
+typedef struct layout {
+    int unit_channel[LGL_MAX_TEXTURE_UNITS]; /* 0: not a channel */
+    int fog_channel;
+} layout;
+
+static void set_layout(lgl_context *c, const lgl_emit_call *e, lgl_refine_mesh *m, layout *l)
+{
+    const lgl_state *s = &c->st;
+    static const int base[4] = {4, 3, 4, 4};
+    m->nchannels = 4;
+    for (int k = 0; k < 4; k++)
+        m->width[k] = base[k];
+    memset(l, 0, sizeof *l);
+    l->unit_channel[0] = 3;
+    for (int u = 1; u < s->limits.max_texture_coords && u < LGL_MAX_TEXTURE_UNITS; u++) {
+        bool varies = e->imm ? (e->imm->varied & (1u << u)) != 0 : s->texcoord_array[u].enabled;
+        if (varies) {
+            l->unit_channel[u] = m->nchannels;
+            m->width[m->nchannels++] = 4;
+        }
+    }
+    bool fog = e->imm ? (e->imm->varied & LGL_VARIED_FOG) != 0 : s->fog_coord_array;
+    if (fog) {
+        l->fog_channel = m->nchannels;
+        m->width[m->nchannels++] = 1;
+    }
+}
+
+/* Vertices [first, first + n) of a client array (or the current value
+ * when the array is off) into channel k of m from vertex 0. */
+static bool gather_channel(lgl_context *c, lgl_refine_mesh *m, int k, const lgl_client_array *a, bool normalized,
+                           const float *current, size_t first, size_t n)
+{
+    int wd = m->width[k];
+    float *dst = m->data[k];
+    if (!a || !a->enabled) {
+        for (size_t i = 0; i < n; i++)
+            memcpy(dst + i * (size_t)wd, current, (size_t)wd * sizeof(float));
+        return true;
+    }
+    lgl_client_array src;
+    if (!lgl_array_source(c, a, first + n, &src))
+        return false;
+    static const float defaults[4] = {0, 0, 0, 1};
+    float tmp[4][GATHER_CHUNK];
+    float *soa[4] = {tmp[0], tmp[1], tmp[2], tmp[3]};
+    for (size_t done = 0; done < n; done += GATHER_CHUNK) {
+        size_t cnt = n - done < GATHER_CHUNK ? n - done : GATHER_CHUNK;
+        lgl_gather(&src, first + done, cnt, wd, defaults, normalized, soa);
+        for (size_t i = 0; i < cnt; i++)
+            for (int j = 0; j < wd; j++)
+                dst[(done + i) * (size_t)wd + (size_t)j] = tmp[j][i];
+    }
+    return true;
+}
+
+static bool gather_arrays(lgl_context *c, lgl_refine_mesh *m, const layout *l, size_t first, size_t n)
+{
+    const lgl_state *s = &c->st;
+    static const float zero[4] = {0, 0, 0, 1};
+    lgl_client_array fog = s->fog_coord_pointer;
+    fog.enabled = true;
+    if (!fog.type)
+        fog.type = GL_FLOAT;
+    fog.size = 1;
+    bool ok = gather_channel(c, m, LGL_REFINE_POS, &s->vertex_array, false, zero, first, n) &&
+              gather_channel(c, m, LGL_REFINE_NRM, &s->normal_array, true, s->normal, first, n) &&
+              gather_channel(c, m, LGL_REFINE_COL, &s->color_array, true, s->color, first, n);
+    for (int u = 0; ok && u < LGL_MAX_TEXTURE_UNITS; u++)
+        if (l->unit_channel[u])
+            ok = gather_channel(c, m, l->unit_channel[u], &s->texcoord_array[u], false, s->texcoord[u], first, n);
+    if (ok && l->fog_channel)
+        ok = gather_channel(c, m, l->fog_channel, &fog, false, zero, first, n);
+    return ok;
+}
+
+static void gather_immediate(const lgl_immediate *im, lgl_refine_mesh *m, const layout *l)
+{
+    size_t n = im->count;
+    memcpy(m->data[LGL_REFINE_POS], im->pos, 4 * n * sizeof(float));
+    memcpy(m->data[LGL_REFINE_NRM], im->nrm, 3 * n * sizeof(float));
+    memcpy(m->data[LGL_REFINE_COL], im->col, 4 * n * sizeof(float));
+    memcpy(m->data[3], im->tex, 4 * n * sizeof(float));
+    for (int u = 1; u < LGL_MAX_TEXTURE_UNITS; u++)
+        if (l->unit_channel[u])
+            memcpy(m->data[l->unit_channel[u]], im->texn[u], 4 * n * sizeof(float));
+    if (l->fog_channel)
+        memcpy(m->data[l->fog_channel], im->fog, n * sizeof(float));
+}
+
+static void copy_lit(lgl_refine_mesh *m, const lgl_emit_call *e, size_t first, size_t n)
+{
+    const float *src[4] = {e->front, e->front_sec, e->back, e->back_sec};
+    for (int k = 0; k < 4; k++) {
+        m->has_lit[k] = src[k] != NULL;
+        if (src[k])
+            memcpy(m->lit[k], src[k] + 4 * first, 4 * n * sizeof(float));
+    }
+}
+
+static bool refine_grow_tris(lgl_refine_scratch *r, size_t n)
+{
+    if (n <= r->tri_cap)
+        return true;
+    size_t cap = r->tri_cap ? r->tri_cap : 1024;
+    while (cap < n)
+        cap *= 2;
+    unsigned *t = realloc(r->tris, cap * sizeof *t);
+    if (!t)
+        return false;
+    r->tris = t;
+    r->tri_cap = cap;
+    return true;
+}
+
+/* The draw's triangles as indices from its first vertex. */
+static bool draw_triangles(lgl_context *c, const lgl_emit_call *e, size_t first, size_t *ntris)
+{
+    lgl_refine_scratch *r = &c->refine;
+    size_t count = (size_t)e->count;
+    *ntris = lgl_refine_triangle_count(e->mode, count);
+    if (!refine_grow_tris(r, 3 * *ntris))
+        return false;
+    lgl_refine_triangulate(e->mode, count, r->tris);
+    if (!e->elements)
+        return true;
+    const void *idx = lgl_index_source(c, e->type, count, e->indices);
+    if (!idx)
+        return false;
+    for (size_t i = 0; i < 3 * *ntris; i++) {
+        unsigned v = lgl_index_at(e->type, idx, r->tris[i]);
+        if (v < first || v - first > (size_t)e->end - first)
+            return false;
+        r->tris[i] = (unsigned)(v - first);
+    }
+    return true;
+}
+
+static void refine_params(lgl_context *c, const lgl_emit_call *e, lgl_refine_params *p)
+{
+    const lgl_state *s = &c->st;
+    lgl_mat_mul(p->mvp, s->projection.m[s->projection.depth - 1], lgl_state_modelview(s));
+    GLint vp[4] = {0, 0, 0, 0};
+    c->gl.GetIntegerv(GL_VIEWPORT, vp);
+    for (int k = 0; k < 4; k++)
+        p->viewport[k] = vp[k];
+    p->tolerance = c->tolerance;
+    p->min_pixels = LGL_REFINE_MIN_PIXELS;
+    double budget = (double)c->refine_budget * (double)e->count;
+    p->max_new = budget < (double)(UINT32_MAX / 4) ? (size_t)budget : UINT32_MAX / 4;
+}
+
+/* Refine e and emit the result; false, with nothing emitted, when it
+ * cannot be done (unreadable source, out of memory) or added nothing. */
+static bool emit_refined(lgl_context *c, const lgl_emit_call *e)
+{
+    lgl_refine_scratch *r = &c->refine;
+    lgl_refine_mesh *m = &r->mesh;
+    size_t first = e->imm ? 0 : e->elements ? e->start : (size_t)e->first;
+    size_t n = e->imm ? e->imm->count : e->elements ? (size_t)e->end - e->start + 1 : (size_t)e->count;
+    layout l;
+    int old_layout[LGL_REFINE_MAX_CHANNELS];
+    memcpy(old_layout, m->width, sizeof old_layout);
+    set_layout(c, e, m, &l);
+    if (memcmp(old_layout, m->width, sizeof old_layout) != 0) {
+        /* channel widths changed: the buffers are reallocated for them */
+        lgl_refine_mesh_free_data(m);
+    }
+    size_t ntris;
+    if (!lgl_refine_reserve(m, n) || !draw_triangles(c, e, first, &ntris))
+        return false;
+    if (e->imm)
+        gather_immediate(e->imm, m, &l);
+    else if (!gather_arrays(c, m, &l, first, n))
+        return false;
+    m->nverts = n;
+    copy_lit(m, e, first, n);
+    lgl_refine_params p;
+    refine_params(c, e, &p);
+    size_t added = lgl_refine(&r->work, &c->plan, &p, m, r->tris, ntris);
+    if (added == (size_t)-1 || added == 0)
+        return false;
+    atomic_fetch_add(&lgl_statistics.refined_vertices, added);
+
+    lgl_immediate im = {.mode = GL_TRIANGLES, .count = m->nverts, .pos = m->data[LGL_REFINE_POS],
+                        .nrm = m->data[LGL_REFINE_NRM], .col = m->data[LGL_REFINE_COL], .tex = m->data[3]};
+    for (int u = 1; u < LGL_MAX_TEXTURE_UNITS; u++)
+        if (l.unit_channel[u]) {
+            im.texn[u] = m->data[l.unit_channel[u]];
+            im.varied |= 1u << u;
+        }
+    if (l.fog_channel) {
+        im.fog = m->data[l.fog_channel];
+        im.varied |= LGL_VARIED_FOG;
+    }
+    lgl_emit_call out = {.mode = GL_TRIANGLES, .elements = true, .count = (GLsizei)(3 * m->ntris),
+                         .type = GL_UNSIGNED_INT, .indices = m->tris, .client_indices = true, .ranged = true,
+                         .start = 0, .end = (GLuint)(m->nverts - 1), .imm = &im,
+                         .front = m->lit[0], .front_sec = m->has_lit[1] ? m->lit[1] : NULL,
+                         .back = m->has_lit[2] ? m->lit[2] : NULL, .back_sec = m->has_lit[3] ? m->lit[3] : NULL};
+    lgl_emit_lit(c, &out);
+    return true;
+}
+
+void lgl_vertex_emit(lgl_context *c, const lgl_emit_call *e)
+{
+    if (refinement_applies(c, e)) {
+        lgl_buffers_read_begin(c);
+        bool done = emit_refined(c, e);
+        lgl_buffers_read_end(c);
+        if (done)
+            return;
+    }
+    lgl_emit_lit(c, e);
+}
