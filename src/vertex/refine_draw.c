@@ -119,18 +119,19 @@ static void set_layout(lgl_context *c, const lgl_emit_call *e, lgl_refine_mesh *
 
 /* Vertices [first, first + n) of a client array (or the current value
  * when the array is off) into channel k of m from vertex 0. */
-static bool gather_channel(lgl_context *c, lgl_refine_mesh *m, int k, const lgl_client_array *a, bool normalized,
-                           const float *current, size_t first, size_t n)
+static bool gather_channel(lgl_context *c, lgl_refine_mesh *m, int k, const lgl_client_array *a, bool on,
+                           bool normalized, const float *current, size_t first, size_t n)
 {
     int wd = m->width[k];
     float *dst = m->data[k];
-    if (!a || !a->enabled) {
+    if (!on) {
         for (size_t i = 0; i < n; i++)
             memcpy(dst + i * (size_t)wd, current, (size_t)wd * sizeof(float));
         return true;
     }
     lgl_client_array src;
-    if (!lgl_array_source(c, a, first + n, &src))
+    /* lgl_array_source knows the state's arrays by their address */
+    if (!lgl_array_source(c, a, first + n, &src) || lgl_type_size(src.type) == 0 || src.size < 1)
         return false;
     static const float defaults[4] = {0, 0, 0, 1};
     float tmp[4][GATHER_CHUNK];
@@ -149,19 +150,16 @@ static bool gather_arrays(lgl_context *c, lgl_refine_mesh *m, const layout *l, s
 {
     const lgl_state *s = &c->st;
     static const float zero[4] = {0, 0, 0, 1};
-    lgl_client_array fog = s->fog_coord_pointer;
-    fog.enabled = true;
-    if (!fog.type)
-        fog.type = GL_FLOAT;
-    fog.size = 1;
-    bool ok = gather_channel(c, m, LGL_REFINE_POS, &s->vertex_array, false, zero, first, n) &&
-              gather_channel(c, m, LGL_REFINE_NRM, &s->normal_array, true, s->normal, first, n) &&
-              gather_channel(c, m, LGL_REFINE_COL, &s->color_array, true, s->color, first, n);
+    bool ok = gather_channel(c, m, LGL_REFINE_POS, &s->vertex_array, s->vertex_array.enabled, false, zero, first, n) &&
+              gather_channel(c, m, LGL_REFINE_NRM, &s->normal_array, s->normal_array.enabled, true, s->normal, first,
+                             n) &&
+              gather_channel(c, m, LGL_REFINE_COL, &s->color_array, s->color_array.enabled, true, s->color, first, n);
     for (int u = 0; ok && u < LGL_MAX_TEXTURE_UNITS; u++)
         if (l->unit_channel[u])
-            ok = gather_channel(c, m, l->unit_channel[u], &s->texcoord_array[u], false, s->texcoord[u], first, n);
+            ok = gather_channel(c, m, l->unit_channel[u], &s->texcoord_array[u], s->texcoord_array[u].enabled, false,
+                                s->texcoord[u], first, n);
     if (ok && l->fog_channel)
-        ok = gather_channel(c, m, l->fog_channel, &fog, false, zero, first, n);
+        ok = gather_channel(c, m, l->fog_channel, &s->fog_coord_pointer, true, false, zero, first, n);
     return ok;
 }
 
@@ -241,6 +239,51 @@ static void refine_params(lgl_context *c, const lgl_emit_call *e, lgl_refine_par
     p->max_new = budget < (double)(UINT32_MAX / 4) ? (size_t)budget : UINT32_MAX / 4;
 }
 
+/* A program that draws the same geometry again with glDepthFunc(GL_EQUAL)
+ * (multipass: lit, then textured or blended unlit) needs the depth of the
+ * original triangles: refined ones match it only to rounding (a third of
+ * a sphere's pixels lost in tests/gl/test_adaptive.c).  So where the draw
+ * writes depth with GL_LESS or GL_LEQUAL, the original triangles lay the
+ * depth (colour writes off), and the refined ones then draw the colour
+ * over it with GL_LEQUAL, a small polygon offset towards the eye and depth
+ * writes off.  Not with stencil (each fragment's stencil operation would
+ * run twice) or a polygon offset of the program's own. */
+static bool depth_from_original(lgl_context *c, GLint *func)
+{
+    const lgl_gl_table *gl = &c->gl;
+    GLboolean mask = GL_FALSE;
+    if (!gl->IsEnabled(GL_DEPTH_TEST) || gl->IsEnabled(GL_STENCIL_TEST) || gl->IsEnabled(GL_POLYGON_OFFSET_FILL))
+        return false;
+    gl->GetBooleanv(GL_DEPTH_WRITEMASK, &mask);
+    gl->GetIntegerv(GL_DEPTH_FUNC, func);
+    return mask && (*func == GL_LESS || *func == GL_LEQUAL);
+}
+
+static void emit_over_original_depth(lgl_context *c, const lgl_emit_call *original, const lgl_emit_call *refined,
+                                     GLint func)
+{
+    const lgl_gl_table *gl = &c->gl;
+    GLboolean cm[4];
+    GLfloat factor = 0, units = 0;
+    gl->GetBooleanv(GL_COLOR_WRITEMASK, cm);
+    gl->GetFloatv(GL_POLYGON_OFFSET_FACTOR, &factor);
+    gl->GetFloatv(GL_POLYGON_OFFSET_UNITS, &units);
+    gl->ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    lgl_emit_lit(c, original);
+    gl->ColorMask(cm[0], cm[1], cm[2], cm[3]);
+    gl->DepthMask(GL_FALSE);
+    gl->DepthFunc(GL_LEQUAL);
+    gl->Enable(GL_POLYGON_OFFSET_FILL);
+    /* units only: a slope factor lets the back of a closed mesh through
+     * at its silhouette, where the slope is steep */
+    gl->PolygonOffset(0, -4);
+    lgl_emit_lit(c, refined);
+    gl->PolygonOffset(factor, units);
+    gl->Disable(GL_POLYGON_OFFSET_FILL);
+    gl->DepthFunc((GLenum)func);
+    gl->DepthMask(GL_TRUE);
+}
+
 /* Refine e and emit the result; false, with nothing emitted, when it
  * cannot be done (unreadable source, out of memory) or added nothing. */
 static bool emit_refined(lgl_context *c, const lgl_emit_call *e)
@@ -289,7 +332,11 @@ static bool emit_refined(lgl_context *c, const lgl_emit_call *e)
                          .start = 0, .end = (GLuint)(m->nverts - 1), .imm = &im,
                          .front = m->lit[0], .front_sec = m->has_lit[1] ? m->lit[1] : NULL,
                          .back = m->has_lit[2] ? m->lit[2] : NULL, .back_sec = m->has_lit[3] ? m->lit[3] : NULL};
-    lgl_emit_lit(c, &out);
+    GLint func;
+    if (depth_from_original(c, &func))
+        emit_over_original_depth(c, e, &out, func);
+    else
+        lgl_emit_lit(c, &out);
     return true;
 }
 

@@ -27,3 +27,8 @@ test('env-default', test_env, args: ['float', 'lit'], suite: 'gl',
 test('env-precision-double', test_env, args: ['double', 'lit'], suite: 'gl', env: ['LITGL_PRECISION=double'])
 test('env-precision-fast', test_env, args: ['fast', 'lit'], suite: 'gl', env: ['LITGL_PRECISION=fast'])
 test('env-bypass', test_env, args: ['float', 'bypass'], suite: 'gl', env: ['LITGL_BYPASS=1'])
+
+# Adaptive shading (src/refine): crack-freeness from every source and
+# primitive, attributes, budget, step-aside cases, GL_EQUAL multipass.
+test_adaptive = executable('test_adaptive', 'test_adaptive.c', link_with: gl_harness, dependencies: gl_test_deps)
+test('adaptive', test_adaptive, suite: ['gl', 'refine'], timeout: 300)
