@@ -37,6 +37,7 @@ endforeach
 litgl_install_rpath = litgl_bin_to['libdir'].startswith('/') ? litgl_bin_to['libdir'] : '$ORIGIN/' + litgl_bin_to['libdir']
 
 subdir('src/light')
+subdir('src/refine')
 subdir('src')
 subdir('tools')
 subdir('packaging')

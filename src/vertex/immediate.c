@@ -172,7 +172,7 @@ static void light_and_emit(lgl_context *c)
                        .back = out.back, .back_sec = out.back_secondary};
     if (im->from_list && im->mode == GL_QUADS)
         list_quads(im, &e);
-    lgl_emit_lit(c, &e);
+    lgl_vertex_emit(c, &e);
     atomic_fetch_add(&lgl_statistics.lit_draws, 1);
 }
 

@@ -33,3 +33,7 @@ foreach t : ['sparse', 'hostile', 'imm_pieces']
   test(t, executable('test_' + t, 'test_' + t + '.c', link_with: gl_harness, dependencies: gl_test_deps),
     suite: 'gl', timeout: 300)
 endforeach
+# Adaptive shading (src/refine): crack-freeness from every source and
+# primitive, attributes, budget, step-aside cases, GL_EQUAL multipass.
+test_adaptive = executable('test_adaptive', 'test_adaptive.c', link_with: gl_harness, dependencies: gl_test_deps)
+test('adaptive', test_adaptive, suite: ['gl', 'refine'], timeout: 300)
