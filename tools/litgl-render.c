@@ -1,3 +1,4 @@
+#define _POSIX_C_SOURCE 200809L
 /* litgl-render: draw a scene headlessly through litgl into OSMesa (or an
  * EGL pbuffer on the surfaceless platform) and write a PNG; with
  * --compare, draw it again with Mesa's own lighting (litgl bypassed) and
@@ -16,6 +17,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "common/image.h"
 #include "common/options.h"
@@ -35,6 +37,10 @@ typedef struct options {
     GLint precision; /* 0: litgl's default */
     const char *precision_name;
     int tess; /* 0: the scene's default */
+    GLint shading;       /* 0: litgl's default */
+    float tolerance;     /* 0: litgl's default */
+    float refine_budget; /* < 0: litgl's default */
+    int time_frames;     /* --time N: frames timed after the picture */
     const char *data;
 } options;
 
@@ -53,6 +59,13 @@ static void usage(FILE *f)
         "  --out FILE                    output image (default <scene>.png)\n"
         "  --mesa                        bypass litgl: Mesa does the lighting\n"
         "  --precision fast|float|double litgl's lighting precision\n"
+        "  --shading vertex|adaptive     litgl's shading (adaptive: triangles\n"
+        "                                refined until within the tolerance)\n"
+        "  --tolerance L                 adaptive shading's tolerance, 8-bit levels\n"
+        "  --refine-budget M             adaptive shading's vertex budget, times\n"
+        "                                each draw's own vertices\n"
+        "  --time N                      draw N more frames and print the median\n"
+        "                                frame time\n"
         "  --compare                     render with litgl into FILE and with Mesa\n"
         "                                into <stem>-mesa.png, write <stem>-diff.png\n"
         "                                (|litgl - mesa| x %g) and report the\n"
@@ -101,7 +114,9 @@ static int parse_args(int argc, char **argv, options *o)
     o->scene = TC_SCENE_TEAPOTS;
     o->width = 500;
     o->height = 600;
-    static const char *const valued[] = {"--scene", "--size", "--out", "--precision",
+    o->refine_budget = -1;
+    static const char *const valued[] = {"--scene", "--size", "--out", "--precision", "--shading",
+                                         "--tolerance", "--refine-budget", "--time",
                                          "--tess", "--data", "--backend", NULL};
     tc_args args;
     tc_args_init(&args, "litgl-render", argc, argv, valued);
@@ -133,6 +148,28 @@ static int parse_args(int argc, char **argv, options *o)
             if (!parse_precision(value, &o->precision))
                 return bad_usage("unknown precision '%s' (fast, float or double)", value);
             o->precision_name = value;
+        } else if (strcmp(name, "--shading") == 0) {
+            if (strcmp(value, "vertex") == 0)
+                o->shading = LITGL_VERTEX;
+            else if (strcmp(value, "adaptive") == 0)
+                o->shading = LITGL_ADAPTIVE;
+            else
+                return bad_usage("unknown shading '%s' (vertex or adaptive)", value);
+        } else if (strcmp(name, "--tolerance") == 0 || strcmp(name, "--refine-budget") == 0) {
+            char *end;
+            double d = strtod(value, &end);
+            bool tol = strcmp(name, "--tolerance") == 0;
+            if (end == value || *end || !(d >= 0) || d > 1e30 || (tol && d == 0))
+                return bad_usage(tol ? "bad tolerance '%s' (a positive number)"
+                                     : "bad budget '%s' (a non-negative number)", value);
+            if (tol)
+                o->tolerance = (float)d;
+            else
+                o->refine_budget = (float)d;
+        } else if (strcmp(name, "--time") == 0) {
+            if (!tc_parse_long(value, 1, 100000, &n))
+                return bad_usage("bad frame count '%s' (an integer 1..100000)", value);
+            o->time_frames = (int)n;
         } else if (strcmp(name, "--tess") == 0) {
             if (!tc_parse_long(value, 1, 8192, &n))
                 return bad_usage("bad tessellation '%s' (an integer 1..8192)", value);
@@ -272,6 +309,35 @@ static void surface_read(surface *s)
     }
 }
 
+static int compare_doubles(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : x > y;
+}
+
+/* --time: the median of N frames drawn and finished, wall clock. */
+static void print_frame_time(const tc_scene *scene, const options *o, bool bypass)
+{
+    double *ms = malloc((size_t)o->time_frames * sizeof *ms);
+    if (!ms)
+        return;
+    long long v0 = 0, v1 = 0;
+    litglGetInteger64v(LITGL_REFINED_VERTICES, &v0);
+    for (int i = 0; i < o->time_frames; i++) {
+        struct timespec a, b;
+        clock_gettime(CLOCK_MONOTONIC, &a);
+        tc_scene_render(scene, o->width, o->height);
+        glFinish();
+        clock_gettime(CLOCK_MONOTONIC, &b);
+        ms[i] = (double)(b.tv_sec - a.tv_sec) * 1e3 + (double)(b.tv_nsec - a.tv_nsec) / 1e6;
+    }
+    litglGetInteger64v(LITGL_REFINED_VERTICES, &v1);
+    qsort(ms, (size_t)o->time_frames, sizeof *ms, compare_doubles);
+    printf("  %s: frame %.2f ms (median of %d), %lld refined vertices per frame\n", bypass ? "mesa" : "litgl",
+           ms[o->time_frames / 2], o->time_frames, (v1 - v0) / o->time_frames);
+    free(ms);
+}
+
 /* Render one picture in a fresh context into img (RGBA, bottom-up). */
 static int render(const tc_scene *scene, const options *o, bool bypass,
                   tc_image *img, litgl_counts *used, tc_err *err)
@@ -284,6 +350,12 @@ static int render(const tc_scene *scene, const options *o, bool bypass,
         litglParameteri(LITGL_BYPASS, GL_TRUE);
     if (o->precision)
         litglParameteri(LITGL_PRECISION, o->precision);
+    if (o->shading)
+        litglParameteri(LITGL_SHADING, o->shading);
+    if (o->tolerance > 0)
+        litglParameterf(LITGL_TOLERANCE, o->tolerance);
+    if (o->refine_budget >= 0)
+        litglParameterf(LITGL_REFINE_BUDGET, o->refine_budget);
     GLenum e = glGetError();
     if (e != GL_NO_ERROR) {
         surface_close(&s);
@@ -293,6 +365,8 @@ static int render(const tc_scene *scene, const options *o, bool bypass,
     litgl_counts before = read_counts();
     tc_scene_render(scene, o->width, o->height);
     glFinish();
+    if (o->time_frames > 0)
+        print_frame_time(scene, o, bypass);
     surface_read(&s);
     e = glGetError();
     litgl_counts after = read_counts();

@@ -12,7 +12,7 @@
 
 #include "refine_internal.h"
 
-enum { SAMPLES = 4, CHUNK = 256 };
+enum { SAMPLES = 4, CHUNK = 256, SMALL_PIXELS = 8 };
 
 static const float sample_weights[SAMPLES][3] = {
     {1.0f / 3, 1.0f / 3, 1.0f / 3},
@@ -61,25 +61,32 @@ static bool sample_levels(lgl_refine_work *w, const lgl_plan *plan, const lgl_re
     lgl_refine_mesh *st = &w->stage;
     if (!lgl_refine_reserve(st, SAMPLES * CHUNK))
         return false;
-    size_t which[CHUNK];
+    size_t which[CHUNK], at[CHUNK];
+    int count[CHUNK];
     for (size_t t0 = 0; t0 < ntris; t0 += CHUNK) {
         size_t n = 0;
         st->nverts = 0;
         for (size_t t = t0; t < ntris && t < t0 + CHUNK; t++) {
             w->level[t] = 1;
-            if (!distinct(tris + 3 * t) || !(largest_side(w, t) >= 2 * p->min_pixels))
+            double px = largest_side(w, t);
+            if (!distinct(tris + 3 * t) || !(px >= 2 * p->min_pixels))
                 continue;
             size_t c[3] = {tris[3 * t], tris[3 * t + 1], tris[3 * t + 2]};
-            for (int s = 0; s < SAMPLES; s++)
-                lgl_refine_interpolate(st, st->nverts++, m, c, sample_weights[s], 3);
+            /* a triangle a few pixels across has room for a highlight only
+             * about its centre: one sample */
+            int ns = px >= SMALL_PIXELS ? SAMPLES : 1;
+            at[n] = st->nverts;
+            count[n] = ns;
+            for (int s = 0; s < ns; s++)
+                lgl_refine_interpolate_lit(st, st->nverts++, m, c, sample_weights[s], 3);
             which[n++] = t;
         }
         refine_light(w, plan, st, 0, st->nverts);
         for (size_t i = 0; i < n; i++) {
             size_t t = which[i];
             double err = 0;
-            for (int s = 0; s < SAMPLES; s++) {
-                double e = refine_error(st, SAMPLES * i + (size_t)s, m, tris + 3 * t, sample_weights[s], 3);
+            for (int s = 0; s < count[i]; s++) {
+                double e = refine_error(st, at[i] + (size_t)s, m, tris + 3 * t, sample_weights[s], 3);
                 err = e > err ? e : err;
             }
             double tol = lgl_refine_threshold(p);
@@ -146,9 +153,9 @@ static bool emit(lgl_refine_mesh *m, const corner_point *a, const corner_point *
     double d = (b->bary[1] - a->bary[1]) * (c->bary[2] - a->bary[2]) -
                (b->bary[2] - a->bary[2]) * (c->bary[1] - a->bary[1]);
     if (d > 0)
-        return refine_push_triangle(m, a->v, b->v, c->v);
+        return refine_push_triangle(&m->pieces, a->v, b->v, c->v);
     if (d < 0)
-        return refine_push_triangle(m, a->v, c->v, b->v);
+        return refine_push_triangle(&m->pieces, a->v, c->v, b->v);
     return true;
 }
 
@@ -262,7 +269,8 @@ bool refine_fill(lgl_refine_work *w, const lgl_plan *plan, const lgl_refine_para
     for (size_t t = 0; t < ntris; t++) {
         const unsigned *c = tris + 3 * t;
         int n = distinct(c) ? capped(w, t, limit) : 1;
-        bool ok = n >= 3 ? fill_triangle(w, m, c, t, n) : refine_push_triangle(m, c[0], c[1], c[2]);
+        bool ok = n >= 3 ? fill_triangle(w, m, c, t, n) && refine_push_triangle(&m->parents, c[0], c[1], c[2])
+                         : refine_push_triangle(&m->kept, c[0], c[1], c[2]);
         if (!ok)
             return false;
     }

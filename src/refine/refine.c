@@ -55,7 +55,9 @@ void lgl_refine_mesh_free(lgl_refine_mesh *m)
         free(m->data[k]);
     for (int k = 0; k < 4; k++)
         free(m->lit[k]);
-    free(m->tris);
+    free(m->kept.v);
+    free(m->pieces.v);
+    free(m->parents.v);
     memset(m, 0, sizeof *m);
 }
 
@@ -92,34 +94,50 @@ void lgl_refine_work_free(lgl_refine_work *w)
     free(w);
 }
 
-void lgl_refine_interpolate(lgl_refine_mesh *dst, size_t at, const lgl_refine_mesh *src, const size_t *corners,
-                            const float *weights, int nc)
+static void interpolate(lgl_refine_mesh *dst, size_t at, const lgl_refine_mesh *src, const size_t *corners,
+                        const float *weights, int nc, int nchannels)
 {
-    for (int k = 0; k < src->nchannels; k++) {
-        int wd = src->width[k];
-        float *out = dst->data[k] + at * (size_t)wd;
-        for (int j = 0; j < wd; j++) {
-            double v = 0;
-            for (int i = 0; i < nc; i++)
-                v += (double)weights[i] * src->data[k][corners[i] * (size_t)wd + (size_t)j];
-            out[j] = (float)v;
+    /* one fixed order of operations (corner 0 first), so equal inputs
+     * give equal vertices bit for bit */
+    for (int k = 0; k < nchannels; k++) {
+        size_t wd = (size_t)src->width[k];
+        float *out = dst->data[k] + at * wd;
+        const float *s0 = src->data[k] + corners[0] * wd, *s1 = src->data[k] + corners[1] * wd;
+        if (nc == 2) {
+            for (size_t j = 0; j < wd; j++)
+                out[j] = weights[0] * s0[j] + weights[1] * s1[j];
+        } else {
+            const float *s2 = src->data[k] + corners[2] * wd;
+            for (size_t j = 0; j < wd; j++)
+                out[j] = weights[0] * s0[j] + weights[1] * s1[j] + weights[2] * s2[j];
         }
     }
     /* the normal: the direction interpolated and renormalized, scaled to
      * the interpolated length */
-    double len = 0, d[3] = {0, 0, 0};
+    float len = 0;
     for (int i = 0; i < nc; i++) {
         const float *n = src->data[LGL_REFINE_NRM] + corners[i] * 3;
-        len += (double)weights[i] * sqrt((double)n[0] * n[0] + (double)n[1] * n[1] + (double)n[2] * n[2]);
-        for (int j = 0; j < 3; j++)
-            d[j] += (double)weights[i] * n[j];
+        len += weights[i] * sqrtf(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
     }
-    double dl = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    float *d = dst->data[LGL_REFINE_NRM] + at * 3;
+    float dl = sqrtf(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
     if (dl > 0 && isfinite(dl) && isfinite(len)) {
-        float *out = dst->data[LGL_REFINE_NRM] + at * 3;
+        float s = len / dl;
         for (int j = 0; j < 3; j++)
-            out[j] = (float)(d[j] * (len / dl));
+            d[j] *= s;
     }
+}
+
+void lgl_refine_interpolate(lgl_refine_mesh *dst, size_t at, const lgl_refine_mesh *src, const size_t *corners,
+                            const float *weights, int nc)
+{
+    interpolate(dst, at, src, corners, weights, nc, src->nchannels);
+}
+
+void lgl_refine_interpolate_lit(lgl_refine_mesh *dst, size_t at, const lgl_refine_mesh *src, const size_t *corners,
+                                const float *weights, int nc)
+{
+    interpolate(dst, at, src, corners, weights, nc, 3);
 }
 
 bool refine_append(lgl_refine_mesh *dst, const lgl_refine_mesh *src, size_t s)
@@ -136,11 +154,17 @@ bool refine_append(lgl_refine_mesh *dst, const lgl_refine_mesh *src, size_t s)
     return true;
 }
 
-bool refine_push_triangle(lgl_refine_mesh *m, unsigned a, unsigned b, unsigned c)
+bool refine_push_triangle(lgl_refine_tris *l, unsigned a, unsigned b, unsigned c)
 {
-    if (!refine_grow((void **)&m->tris, &m->tri_cap, 3 * (m->ntris + 1), sizeof(unsigned)))
-        return false;
-    unsigned *t = m->tris + 3 * m->ntris++;
+    if (l->n == l->cap) {
+        size_t cap = l->cap ? 2 * l->cap : 1024;
+        unsigned *v = realloc(l->v, 3 * cap * sizeof *v);
+        if (!v)
+            return false;
+        l->v = v;
+        l->cap = cap;
+    }
+    unsigned *t = l->v + 3 * l->n++;
     t[0] = a;
     t[1] = b;
     t[2] = c;
@@ -309,7 +333,7 @@ static size_t halve_level(lgl_refine_work *w, const lgl_plan *plan, const lgl_re
         double tm = 0.5 * (s->t0 + s->t1);
         size_t ends[2] = {e->a, e->b};
         float wt[2] = {(float)(1.0 - tm), (float)tm}; /* dyadic: exact */
-        lgl_refine_interpolate(st, st->nverts++, m, ends, wt, 2);
+        lgl_refine_interpolate_lit(st, st->nverts++, m, ends, wt, 2);
     }
     refine_light(w, plan, st, 0, n);
     size_t queued = 0;
@@ -324,6 +348,12 @@ static size_t halve_level(lgl_refine_work *w, const lgl_plan *plan, const lgl_re
             return (size_t)-1;
         unsigned vm = (unsigned)(m->nverts - 1);
         double tm = 0.5 * (s.t0 + s.t1);
+        if (m->nchannels > 3) { /* the other channels, now that it is kept */
+            const refine_edge *e = &w->edges[s.edge];
+            size_t ends[2] = {e->a, e->b};
+            float wt[2] = {(float)(1.0 - tm), (float)tm};
+            lgl_refine_interpolate(m, vm, m, ends, wt, 2);
+        }
         w->pts[w->npts++] = (refine_point){.t = tm, .vertex = vm, .edge = s.edge};
         (*budget)--;
         refine_segment lo = {.edge = s.edge, .v0 = s.v0, .v1 = vm, .t0 = s.t0, .t1 = tm};
@@ -420,7 +450,7 @@ static bool prepare_work(lgl_refine_work **wp, const lgl_refine_mesh *m)
 size_t lgl_refine(lgl_refine_work **wp, const lgl_plan *plan, const lgl_refine_params *p, lgl_refine_mesh *m,
                   const unsigned *tris, size_t ntris)
 {
-    m->ntris = 0;
+    m->kept.n = m->pieces.n = m->parents.n = 0;
     size_t before = m->nverts;
     if (!prepare_work(wp, m))
         return (size_t)-1;

@@ -32,6 +32,11 @@ enum { LGL_REFINE_MAX_CHANNELS = 12, LGL_REFINE_POS = 0, LGL_REFINE_NRM = 1, LGL
  * and a triangle's inner grid is at most this fine. */
 enum { LGL_REFINE_MAX_DEPTH = 5, LGL_REFINE_MAX_LEVEL = 32 };
 
+typedef struct lgl_refine_tris {
+    unsigned *v;
+    size_t n, cap; /* triangles */
+} lgl_refine_tris;
+
 typedef struct lgl_refine_mesh {
     int nchannels;
     int width[LGL_REFINE_MAX_CHANNELS];
@@ -41,8 +46,10 @@ typedef struct lgl_refine_mesh {
     bool has_lit[4];
     float *lit[4];
     size_t nverts, cap;
-    unsigned *tris; /* output: 3 per triangle */
-    size_t ntris, tri_cap;
+    /* The output, 3 vertex indices per triangle: the triangles left as they
+     * were, the refined ones' pieces, and the refined ones themselves
+     * (their parents: what the original draw had there). */
+    lgl_refine_tris kept, pieces, parents;
 } lgl_refine_mesh;
 
 typedef struct lgl_refine_params {
@@ -62,9 +69,10 @@ bool lgl_refine_reserve(lgl_refine_mesh *m, size_t n);
 
 /* Refine the ntris triangles tris (3 vertex indices of m each, counter-
  * clockwise as the program gave them) of the first m->nverts vertices of
- * m, lit by plan.  The refined triangles go to m->tris, with the same
- * winding; new vertices are appended to m.  Returns the vertices added, or
- * (size_t)-1 when out of memory (m->tris then holds nothing usable). */
+ * m, lit by plan.  The triangles go to m->kept and m->pieces (with the
+ * same winding), the refined ones also to m->parents; new vertices are
+ * appended to m.  Returns the vertices added, or (size_t)-1 when out of
+ * memory (the output is then not usable). */
 size_t lgl_refine(lgl_refine_work **w, const lgl_plan *plan, const lgl_refine_params *p, lgl_refine_mesh *m,
                   const unsigned *tris, size_t ntris);
 

@@ -57,6 +57,11 @@ static inline double lgl_refine_threshold(const lgl_refine_params *p)
     return p->tolerance * 0.5;
 }
 
+/* lgl_refine_interpolate of the channels lighting reads only (position,
+ * normal, colour): for samples, which are kept only if they are needed. */
+void lgl_refine_interpolate_lit(lgl_refine_mesh *dst, size_t at, const lgl_refine_mesh *src, const size_t *corners,
+                                const float *weights, int nc);
+
 /* Light vertices [from, from + n) of m through plan into m->lit. */
 void refine_light(lgl_refine_work *w, const lgl_plan *plan, lgl_refine_mesh *m, size_t from, size_t n);
 /* The largest difference, in 8-bit levels, between the lit colour of
@@ -64,7 +69,7 @@ void refine_light(lgl_refine_work *w, const lgl_plan *plan, lgl_refine_mesh *m, 
  * v[0..nc) of m. */
 double refine_error(const lgl_refine_mesh *stage, size_t s, const lgl_refine_mesh *m, const unsigned *v,
                     const float *weights, int nc);
-bool refine_push_triangle(lgl_refine_mesh *m, unsigned a, unsigned b, unsigned c);
+bool refine_push_triangle(lgl_refine_tris *l, unsigned a, unsigned b, unsigned c);
 /* Copy vertex s of src (channels and lit colours) to the end of dst. */
 bool refine_append(lgl_refine_mesh *dst, const lgl_refine_mesh *src, size_t s);
 bool refine_grow(void **p, size_t *cap, size_t need, size_t size);

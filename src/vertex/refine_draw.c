@@ -259,25 +259,51 @@ static bool depth_from_original(lgl_context *c, GLint *func)
     return mask && (*func == GL_LESS || *func == GL_LEQUAL);
 }
 
-static void emit_over_original_depth(lgl_context *c, const lgl_emit_call *original, const lgl_emit_call *refined,
-                                     GLint func)
+/* The triangles of list l, drawn from the refined mesh's vertices. */
+static lgl_emit_call mesh_call(const lgl_refine_mesh *m, const lgl_refine_tris *l, const lgl_immediate *im,
+                               size_t end)
+{
+    return (lgl_emit_call){.mode = GL_TRIANGLES, .elements = true, .count = (GLsizei)(3 * l->n),
+                           .type = GL_UNSIGNED_INT, .indices = l->v, .client_indices = true, .ranged = true,
+                           .start = 0, .end = (GLuint)end, .imm = im,
+                           .front = m->lit[0], .front_sec = m->has_lit[1] ? m->lit[1] : NULL,
+                           .back = m->has_lit[2] ? m->lit[2] : NULL, .back_sec = m->has_lit[3] ? m->lit[3] : NULL};
+}
+
+/* The kept triangles and the parents use the draw's own vertices only
+ * (im->count of them): the backend need not transform the new ones. */
+static void emit_list(lgl_context *c, const lgl_refine_mesh *m, const lgl_refine_tris *l, const lgl_immediate *im)
+{
+    if (l->n == 0)
+        return;
+    lgl_emit_call e = mesh_call(m, l, im, l == &m->pieces ? m->nverts - 1 : im->count - 1);
+    lgl_emit_lit(c, &e);
+}
+
+/* The triangles left whole as they are; the refined ones' parents lay the
+ * depth, their pieces draw the colour over it. */
+static void emit_over_original_depth(lgl_context *c, const lgl_refine_mesh *m, const lgl_immediate *im, GLint func)
 {
     const lgl_gl_table *gl = &c->gl;
     GLboolean cm[4];
     GLfloat factor = 0, units = 0;
+    emit_list(c, m, &m->kept, im);
     gl->GetBooleanv(GL_COLOR_WRITEMASK, cm);
     gl->GetFloatv(GL_POLYGON_OFFSET_FACTOR, &factor);
     gl->GetFloatv(GL_POLYGON_OFFSET_UNITS, &units);
     gl->ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-    lgl_emit_lit(c, original);
+    emit_list(c, m, &m->parents, im);
     gl->ColorMask(cm[0], cm[1], cm[2], cm[3]);
     gl->DepthMask(GL_FALSE);
     gl->DepthFunc(GL_LEQUAL);
     gl->Enable(GL_POLYGON_OFFSET_FILL);
-    /* units only: a slope factor lets the back of a closed mesh through
-     * at its silhouette, where the slope is steep */
-    gl->PolygonOffset(0, -4);
-    lgl_emit_lit(c, refined);
+    /* Rounding moves refined depth most where the slope is steep: without
+     * a slope term, silhouette pixels of a sphere-4 were lost (18 of
+     * 110 000); a large one lets the far side through at silhouettes and
+     * clip edges (up to 57 of 7112 pixels at factor -1).  At -0.05 none was
+     * lost, and at most 5 of 6281 pixels showed the far side (test_adaptive). */
+    gl->PolygonOffset(-0.05f, -4);
+    emit_list(c, m, &m->pieces, im);
     gl->PolygonOffset(factor, units);
     gl->Disable(GL_POLYGON_OFFSET_FILL);
     gl->DepthFunc((GLenum)func);
@@ -316,7 +342,7 @@ static bool emit_refined(lgl_context *c, const lgl_emit_call *e)
         return false;
     atomic_fetch_add(&lgl_statistics.refined_vertices, added);
 
-    lgl_immediate im = {.mode = GL_TRIANGLES, .count = m->nverts, .pos = m->data[LGL_REFINE_POS],
+    lgl_immediate im = {.mode = GL_TRIANGLES, .count = n, .pos = m->data[LGL_REFINE_POS],
                         .nrm = m->data[LGL_REFINE_NRM], .col = m->data[LGL_REFINE_COL], .tex = m->data[3]};
     for (int u = 1; u < LGL_MAX_TEXTURE_UNITS; u++)
         if (l.unit_channel[u]) {
@@ -327,16 +353,13 @@ static bool emit_refined(lgl_context *c, const lgl_emit_call *e)
         im.fog = m->data[l.fog_channel];
         im.varied |= LGL_VARIED_FOG;
     }
-    lgl_emit_call out = {.mode = GL_TRIANGLES, .elements = true, .count = (GLsizei)(3 * m->ntris),
-                         .type = GL_UNSIGNED_INT, .indices = m->tris, .client_indices = true, .ranged = true,
-                         .start = 0, .end = (GLuint)(m->nverts - 1), .imm = &im,
-                         .front = m->lit[0], .front_sec = m->has_lit[1] ? m->lit[1] : NULL,
-                         .back = m->has_lit[2] ? m->lit[2] : NULL, .back_sec = m->has_lit[3] ? m->lit[3] : NULL};
     GLint func;
-    if (depth_from_original(c, &func))
-        emit_over_original_depth(c, e, &out, func);
-    else
-        lgl_emit_lit(c, &out);
+    if (depth_from_original(c, &func)) {
+        emit_over_original_depth(c, m, &im, func);
+    } else {
+        emit_list(c, m, &m->kept, &im);
+        emit_list(c, m, &m->pieces, &im);
+    }
     return true;
 }
 
