@@ -32,6 +32,7 @@ static void usage(FILE *f)
 {
     fprintf(f,
             "usage: litgl-bench [--quick] [--kernel] [--reps N] [--size WxH] [--out DIR] [--data DIR]\n"
+            "                   [--shading vertex|adaptive] [--tolerance L] [--refine-budget M]\n"
             "Measure litgl's lighting against Mesa's; print tables; write DIR/bench.csv and\n"
             "DIR/litgl-bench.png (gnuplot).\n"
             "  --quick      tiny sizes and few repetitions (the smoke test)\n"
@@ -39,7 +40,10 @@ static void usage(FILE *f)
             "  --reps N     repetitions per timing, the median is kept (default 15)\n"
             "  --size WxH   frame size (default 512x512)\n"
             "  --out DIR    output directory (default .)\n"
-            "  --data DIR   reference data directory (default $LITGL_DATA, else %s)\n",
+            "  --data DIR   reference data directory (default $LITGL_DATA, else %s)\n"
+            "  --shading S, --tolerance L, --refine-budget M\n"
+            "               litgl's shading for its frames (LITGL_SHADING, LITGL_TOLERANCE,\n"
+            "               LITGL_REFINE_BUDGET)\n",
             tc_default_data_dir());
 }
 
@@ -61,6 +65,14 @@ static int parse(int argc, char **argv, bench_options *o)
             o->out = v, i++;
         } else if (strcmp(a, "--data") == 0 && v) {
             o->data = v, i++;
+        } else if ((strcmp(a, "--shading") == 0 && v && (strcmp(v, "vertex") == 0 || strcmp(v, "adaptive") == 0)) ||
+                   ((strcmp(a, "--tolerance") == 0 || strcmp(a, "--refine-budget") == 0) && v && atof(v) >= 0)) {
+            /* read by litgl when it makes each frame's context */
+            setenv(strcmp(a, "--shading") == 0     ? "LITGL_SHADING"
+                   : strcmp(a, "--tolerance") == 0 ? "LITGL_TOLERANCE"
+                                                   : "LITGL_REFINE_BUDGET",
+                   v, 1);
+            i++;
         } else if (strcmp(a, "--help") == 0) {
             usage(stdout);
             exit(0);

@@ -414,6 +414,14 @@ def t_litgl_run(e):
     run([e.litgl_run, "--precision", "quad", "true"], expect_rc=125)
     run([e.litgl_run, "--overlap", "-1", "true"], expect_rc=125)
     run([e.litgl_run, "--lib", "/nonexistent/liblitgl.so", "true"], expect_rc=125)
+    # adaptive shading's options (src/refine)
+    for opt in ("--shading", "--tolerance", "--refine-budget"):
+        check(opt in out, f"--help documents {opt}")
+    for bad in (["--shading", "phong"], ["--tolerance", "0"], ["--tolerance", "-1"], ["--refine-budget", "x"]):
+        run([e.litgl_run] + bad + ["true"], expect_rc=125)
+    out2, _ = run([e.litgl_run, "--lib", e.lib, "--shading=adaptive", "--tolerance", "0.5", "--refine-budget=8",
+                   "--", "sh", "-c", "echo $LITGL_SHADING $LITGL_TOLERANCE $LITGL_REFINE_BUDGET"])
+    check(out2.split() == ["adaptive", "0.5", "8"], "the shading options set their LITGL_* variables")
     out, _ = run([e.litgl_run, "--lib", e.lib, "--print-lib"])
     check(out.strip() == e.lib, "--print-lib names the library")
     out, _ = run([e.litgl_run, "--lib", e.lib, "--stats", "--precision=double", "--bypass", "--capture", "/x",
