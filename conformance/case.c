@@ -107,6 +107,7 @@ void cf_state_env(const cf_state *s, lgl_env *env)
     env->cm_mode = ls_cm_mode(s->cm_mode);
     env->normalize = s->normalize;
     env->rescale_normal = s->rescale;
+    env->phong = s->phong;
     for (int i = 0; i < 16; i++)
         env->modelview[i] = s->mv[i];
 }

@@ -39,6 +39,7 @@ typedef struct cf_state {
     float light_mv[16]; /* modelview current while the lights are specified */
     float mv[16];       /* modelview at draw time (column-major) */
     bool perspective;   /* glFrustum instead of glOrtho (w = 0 vertices) */
+    bool phong;         /* litgl's Phong specular (LITGL_SPECULAR); Mesa has none */
 } cf_state;
 
 typedef struct cf_mesh {
@@ -118,6 +119,12 @@ int cf_render_pixels(const cf_case *c, enum cf_lighter who, int (*rgb)[3]);
  * one too).  cf_fresh_contexts: a fresh context for every render
  * (--fresh-contexts). */
 extern bool cf_fresh_contexts;
+/* litgl's renders use Phong's specular model (LITGL_PHONG) when set, GL's
+ * Blinn otherwise; Mesa's are Blinn always. */
+extern bool cf_phong;
+/* litgl's renders use adaptive shading at this tolerance (levels) when it
+ * is > 0 (LITGL_SHADING = LITGL_ADAPTIVE), vertex shading otherwise. */
+extern float cf_tolerance;
 extern bool cf_fresh_mesa;
 /* A w x h context lit by `who`, current and in GL's defaults, for one
  * render; cf_render_end after it.  NULL on failure. */

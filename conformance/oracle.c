@@ -8,6 +8,13 @@
  * so it lights exactly the state the scene issued.
  *
  *   litgl-oracle --kind teapots|bunny|sphere [--tess N] --out FILE.png [--size WxH]
+ *                [--specular blinn|phong]
+ *
+ * --specular phong: Phong's specular model (lighting.md, "Specular
+ * model"), litgl's extension, instead of GL's Blinn.
+ * --orbit N: N frames with the first light orbiting the scene
+ * (tools/common/orbit.h, the wobble measure of litgl-bench), written as
+ * FILE-000.png ... beside FILE (its .png stripped).
  */
 #include <GL/osmesa.h>
 #include <GL/gl.h>
@@ -17,6 +24,7 @@
 #include <string.h>
 
 #include "common/image.h"
+#include "common/orbit.h"
 #include "common/scene.h"
 
 static const char *vertex_src =
@@ -35,7 +43,7 @@ static const char *vertex_src =
 static const char *fragment_src =
     "#version 120\n"
     "uniform int u_on[8];\n"
-    "uniform int u_local_viewer, u_two_side, u_separate;\n"
+    "uniform int u_local_viewer, u_two_side, u_separate, u_phong;\n"
     "varying vec4 v_eye;\n"
     "varying vec3 v_normal;\n"
     "float powz(float x, float e) { return e == 0.0 ? 1.0 : pow(max(x, 0.0), e); }\n"
@@ -66,6 +74,8 @@ static const char *fragment_src =
     "        float f = ndl > 0.0 ? 1.0 : 0.0; /* diffuse squashes specular */\n"
     "        vec3 H = L + E;\n"
     "        float s = dot(H, H) > 0.0 ? f * powz(dot(n, normalize(H)), m.shininess) : 0.0;\n"
+    "        if (u_phong != 0) /* Phong: L reflected about n, against E */\n"
+    "            s = f * powz(dot(2.0 * ndl * n - L, E), m.shininess);\n"
     "        sum += att * spot * (m.ambient.rgb * gl_LightSource[i].ambient.rgb\n"
     "                             + max(ndl, 0.0) * m.diffuse.rgb * gl_LightSource[i].diffuse.rgb);\n"
     "        spec += att * spot * s * m.specular.rgb * gl_LightSource[i].specular.rgb;\n"
@@ -144,7 +154,7 @@ int main(int argc, char **argv)
 {
     tc_scene_options opt = {TC_SCENE_SPHERE, 0, false, NULL};
     const char *out = "oracle.png";
-    int w = 0, h = 0;
+    int w = 0, h = 0, phong = 0, orbit = 0;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--kind") && i + 1 < argc) {
             if (tc_scene_parse_kind(argv[++i], &opt.kind))
@@ -153,11 +163,19 @@ int main(int argc, char **argv)
             opt.tess = atoi(argv[++i]);
         } else if (!strcmp(argv[i], "--out") && i + 1 < argc) {
             out = argv[++i];
+        } else if (!strcmp(argv[i], "--specular") && i + 1 < argc) {
+            phong = !strcmp(argv[++i], "phong");
+            if (!phong && strcmp(argv[i], "blinn"))
+                return 2;
+        } else if (!strcmp(argv[i], "--orbit") && i + 1 < argc) {
+            orbit = atoi(argv[++i]);
+            if (orbit < 1 || orbit > 1000)
+                return 2;
         } else if (!strcmp(argv[i], "--size") && i + 1 < argc) {
             if (sscanf(argv[++i], "%dx%d", &w, &h) != 2)
                 return 2;
         } else {
-            fprintf(stderr, "usage: litgl-oracle --kind K [--tess N] --out FILE [--size WxH]\n");
+            fprintf(stderr, "usage: litgl-oracle --kind K [--tess N] --out FILE [--size WxH] [--specular blinn|phong]\n");
             return 2;
         }
     }
@@ -207,12 +225,24 @@ int main(int argc, char **argv)
     Uniform1i(GetUniformLocation(prog, "u_local_viewer"), local != 0);
     Uniform1i(GetUniformLocation(prog, "u_two_side"), two != 0);
     Uniform1i(GetUniformLocation(prog, "u_separate"), control == GL_SEPARATE_SPECULAR_COLOR);
-    tc_scene_render(&sc, w, h);
-    glFinish();
-    tc_image img = {w, h, 4, true, pixels};
-    int rc = tc_image_write(out, &img, 0, &err);
-    if (rc)
-        fprintf(stderr, "litgl-oracle: %s\n", err.msg);
+    Uniform1i(GetUniformLocation(prog, "u_phong"), phong);
+    int rc = 0;
+    for (int k = 0; k < (orbit ? orbit : 1) && !rc; k++) {
+        char path[4096];
+        if (orbit) {
+            size_t stem = strlen(out) > 4 && !strcmp(out + strlen(out) - 4, ".png") ? strlen(out) - 4 : strlen(out);
+            snprintf(path, sizeof path, "%.*s-%03d.png", (int)stem, out, k);
+            tc_orbit_render(&sc, w, h, k, orbit);
+        } else {
+            snprintf(path, sizeof path, "%s", out);
+            tc_scene_render(&sc, w, h);
+        }
+        glFinish();
+        tc_image img = {w, h, 4, true, pixels};
+        rc = tc_image_write(path, &img, 0, &err);
+        if (rc)
+            fprintf(stderr, "litgl-oracle: %s\n", err.msg);
+    }
     printf("{\"kind\": \"oracle\", \"scene\": \"%s\", \"tess\": %d, \"out\": \"%s\", \"renderer\": \"%s\"}\n",
            tc_scene_kind_name(opt.kind), sc.tess, out, (const char *)glGetString(GL_RENDERER));
     OSMesaDestroyContext(ctx);

@@ -77,7 +77,8 @@ void cf_context_close(void *ctx)
  * (kept[1], LITGL_BYPASS set once).  With cf_fresh_contexts every render
  * gets a new context: the same answers, checked by the meson test
  * conformance-contexts. */
-bool cf_fresh_contexts, cf_fresh_mesa = true;
+bool cf_fresh_contexts, cf_fresh_mesa = true, cf_phong;
+float cf_tolerance;
 
 static cf_ctx *kept[2]; /* [0] litgl, [1] Mesa */
 
@@ -96,6 +97,15 @@ static void set_lighter(enum cf_lighter who)
         litglParameteri(LITGL_BYPASS, GL_TRUE);
     else
         litglParameteri(LITGL_PRECISION, precision[who]);
+    if (who != CF_MESA) /* every time: a kept context keeps the last model */
+        litglParameteri(LITGL_SPECULAR, cf_phong ? LITGL_PHONG : LITGL_BLINN);
+#ifdef LITGL_SHADING /* the refinement room's controls (issue 11), where built */
+    if (who != CF_MESA) {
+        litglParameteri(LITGL_SHADING, cf_tolerance > 0 ? LITGL_ADAPTIVE : LITGL_VERTEX);
+        if (cf_tolerance > 0)
+            litglParameterf(LITGL_TOLERANCE, cf_tolerance);
+    }
+#endif
 }
 
 void *cf_render_begin(enum cf_lighter who, int w, int h)

@@ -8,7 +8,15 @@
  *     compared by `litgl-conform compare`.
  *
  *   litgl-conform scene --kind teapots|bunny|sphere [--tess N] --out DIR
- *                       [--size WxH] [--mesa-only]
+ *                       [--size WxH] [--mesa-only] [--specular phong]
+ *
+ * --specular phong: litgl with Phong's specular model (LITGL_PHONG).  Mesa
+ * has no such model, so Mesa is not drawn: litgl's feedback is compared
+ * with its double reference, and litgl.png goes to `compare` against the
+ * oracle drawn with --specular phong.
+ *
+ * --shading adaptive --tolerance L: litgl's images with adaptive shading
+ * (LITGL_SHADING); exit status 3 where this build has no such control.
  */
 #include <GL/litgl.h>
 #include <math.h>
@@ -185,6 +193,25 @@ int cf_cmd_scene(int argc, char **argv)
                 return 2;
         } else if (!strcmp(argv[i], "--mesa-only")) {
             mesa_only = true;
+        } else if (!strcmp(argv[i], "--shading") && i + 1 < argc) {
+            if (strcmp(argv[++i], "adaptive") == 0) {
+#ifndef LITGL_SHADING
+                fprintf(stderr, "litgl-conform scene: this litgl has no adaptive shading (no such control)\n");
+                return 3;
+#endif
+                if (cf_tolerance <= 0)
+                    cf_tolerance = 2;
+            } else if (strcmp(argv[i], "vertex") == 0) {
+                cf_tolerance = 0;
+            } else {
+                return 2;
+            }
+        } else if (!strcmp(argv[i], "--tolerance") && i + 1 < argc) {
+            cf_tolerance = (float)atof(argv[++i]);
+        } else if (!strcmp(argv[i], "--specular") && i + 1 < argc) {
+            cf_phong = !strcmp(argv[++i], "phong");
+            if (!cf_phong && strcmp(argv[i], "blinn"))
+                return 2;
         } else {
             fprintf(stderr, "litgl-conform scene: unknown argument %s\n", argv[i]);
             return 2;
@@ -202,10 +229,12 @@ int cf_cmd_scene(int argc, char **argv)
     }
     char path[4096];
     fb lit = {0}, mesa = {0}, dbl = {0};
-    render_feedback(&sc, w, h, CF_MESA, &mesa);
+    if (!cf_phong) {
+        render_feedback(&sc, w, h, CF_MESA, &mesa);
+        snprintf(path, sizeof path, "%s/mesa-%s.png", outdir, driver_name());
+        render_image(&sc, w, h, CF_MESA, path);
+    }
     cf_progress("scene", 1, 4);
-    snprintf(path, sizeof path, "%s/mesa-%s.png", outdir, driver_name());
-    render_image(&sc, w, h, CF_MESA, path);
     cf_stats s_mesa = {0}, s_dbl = {0};
     int ok_mesa = 0, ok_dbl = 0;
     if (!mesa_only) {
@@ -215,15 +244,16 @@ int cf_cmd_scene(int argc, char **argv)
         cf_progress("scene", 3, 4);
         snprintf(path, sizeof path, "%s/litgl.png", outdir);
         render_image(&sc, w, h, CF_LITGL_FLOAT, path);
-        ok_mesa = compare_fb(&lit, &mesa, &s_mesa);
+        ok_mesa = cf_phong ? 0 : compare_fb(&lit, &mesa, &s_mesa);
         /* compare_fb may have sorted lit; sort dbl the same way if needed. */
         ok_dbl = compare_fb(&lit, &dbl, &s_dbl);
     }
     cf_progress("scene", 4, 4);
     printf("{\"kind\": \"scene\", \"scene\": \"%s\", \"tess\": %d, \"width\": %d, \"height\": %d, "
            "\"triangles\": %zu, \"renderer\": ",
-           tc_scene_kind_name(opt.kind), sc.tess, w, h, mesa.count);
+           tc_scene_kind_name(opt.kind), sc.tess, w, h, cf_phong ? lit.count : mesa.count);
     cf_json_string(stdout, cf_renderer());
+    printf(", \"specular\": \"%s\"", cf_phong ? "phong" : "blinn");
     printf(", \"driver\": \"%s\", \"mesa_only\": %s, \"matched\": %s, \"nonfinite\": %zu, ", driver_name(),
            mesa_only ? "true" : "false", ok_mesa == 0 && ok_dbl == 0 ? "true" : "false", lit.nonfinite + dbl.nonfinite);
     cf_stats_json(stdout, "litgl_vs_mesa", &s_mesa);

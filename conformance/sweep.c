@@ -327,10 +327,54 @@ static void dump_vertices(const cf_case *c, const cf_colors *lit, const cf_color
         }
 }
 
+/* One case with Phong's specular (--phong): Mesa has no such model, so
+ * litgl (float and double) is compared with its double reference and with
+ * the truth evaluator only, and the colour sum with the truth. */
+static int phong_case(unsigned long long seed)
+{
+    cf_case c;
+    char buf[2048];
+    cf_sweep_case(seed, &c, buf, sizeof buf);
+    c.st.phong = cf_phong = true;
+    cf_colors lit, dbl;
+    if (cf_render_colors(&c, CF_LITGL_FLOAT, &lit) || cf_render_colors(&c, CF_LITGL_DOUBLE, &dbl)) {
+        fprintf(stderr, "litgl-conform: cannot render seed %llu\n", seed);
+        return 1;
+    }
+    cf_stats s_ref, s_truth, s_dbl;
+    cf_compare_ref(&c, &lit, CF_REF_LGL, false, &s_ref);
+    cf_compare_ref(&c, &lit, CF_REF_TRUTH, false, &s_truth);
+    cf_compare_ref(&c, &dbl, CF_REF_TRUTH, false, &s_dbl);
+    printf("{\"kind\": \"sweep-phong\", \"seed\": %llu, \"vertices\": %zu, \"features\": ", seed, c.mesh.n);
+    cf_json_string(stdout, buf);
+    printf(", \"gl_error\": %u, \"nonfinite\": %zu, \"unmatched\": %zu, \"spread\": %.4f, ", lit.error,
+           lit.nonfinite + dbl.nonfinite, lit.unmatched + dbl.unmatched, fmax(lit.spread, dbl.spread) * 255);
+    cf_stats_json(stdout, "litgl_vs_reference", &s_ref);
+    printf(", ");
+    cf_stats_json(stdout, "litgl_vs_truth", &s_truth);
+    printf(", ");
+    cf_stats_json(stdout, "double_vs_truth", &s_dbl);
+    if (c.st.separate_specular) {
+        int (*pl)[3] = calloc(c.mesh.n, sizeof *pl);
+        cf_stats s_px;
+        cf_render_pixels(&c, CF_LITGL_FLOAT, pl);
+        cf_compare_pixels(&c, pl, NULL, false, &s_px);
+        printf(", ");
+        cf_stats_json(stdout, "colorsum_vs_truth", &s_px);
+        free(pl);
+    }
+    printf("}\n");
+    fflush(stdout);
+    cf_colors_free(&lit);
+    cf_colors_free(&dbl);
+    cf_mesh_free(&c.mesh);
+    return 0;
+}
+
 int cf_cmd_sweep(int argc, char **argv)
 {
     unsigned long long seed = 1, count = 1;
-    bool verbose = false, with_double = true, mesa_first = false;
+    bool verbose = false, with_double = true, mesa_first = false, phong = false;
     for (int i = 0; i < argc; i++) {
         if (!strcmp(argv[i], "--seed") && i + 1 < argc)
             seed = strtoull(argv[++i], NULL, 10);
@@ -342,12 +386,19 @@ int cf_cmd_sweep(int argc, char **argv)
             with_double = false;
         else if (!strcmp(argv[i], "--mesa-first"))
             mesa_first = true;
+        else if (!strcmp(argv[i], "--phong"))
+            phong = true;
         else {
             fprintf(stderr, "litgl-conform sweep: unknown argument %s\n", argv[i]);
             return 2;
         }
     }
-    for (unsigned long long k = 0; k < count; k++) {
+    for (unsigned long long k = 0; phong && k < count; k++) {
+        if (phong_case(seed + k))
+            return 1;
+        cf_progress("sweep", (size_t)(k + 1), (size_t)count);
+    }
+    for (unsigned long long k = 0; !phong && k < count; k++) {
         char features[2048];
         cf_case c;
         cf_sweep_case(seed + k, &c, features, sizeof features);

@@ -272,7 +272,14 @@ static void light_face(const cf_state *s, int face, const vert *vx, const float 
             *margin = g.spot_margin;
         if (g.spot_margin == 0)
             *departs |= CF_DEP_SPOT_EQUALITY;
-        if (ndl > 0 && vx->E_ok && isfinite(m.shin)) { /* f_i: diffuse squashes specular */
+        if (ndl > 0 && vx->E_ok && isfinite(m.shin) && s->phong) {
+            /* Phong's model (lighting.md, "Specular model"): the light
+             * direction reflected about n, r = 2(n.L)n - L, against E. */
+            double r[3];
+            for (int k = 0; k < 3; k++)
+                r[k] = 2 * ndl * n[k] - g.L[k];
+            specular = pow(fmax(dot3(r, vx->E), 0), m.shin); /* pow(0,0) = 1 */
+        } else if (ndl > 0 && vx->E_ok && isfinite(m.shin)) { /* f_i: diffuse squashes specular */
             double H[3] = {g.L[0] + vx->E[0], g.L[1] + vx->E[1], g.L[2] + vx->E[2]};
             if (unit(H)) { /* [policy] H = 0: specular 0 */
                 double ndh = dot3(n, H);

@@ -34,6 +34,7 @@ typedef struct options {
     bool mesa, compare, strict, immediate;
     GLint precision; /* 0: litgl's default */
     const char *precision_name;
+    GLint specular; /* LITGL_BLINN, LITGL_PHONG; 0: litgl's default */
     int tess; /* 0: the scene's default */
     const char *data;
 } options;
@@ -53,6 +54,8 @@ static void usage(FILE *f)
         "  --out FILE                    output image (default <scene>.png)\n"
         "  --mesa                        bypass litgl: Mesa does the lighting\n"
         "  --precision fast|float|double litgl's lighting precision\n"
+        "  --specular blinn|phong        litgl's specular model: GL's Blinn\n"
+        "                                (n.h)^s or Phong's (r.v)^s (an extension)\n"
         "  --compare                     render with litgl into FILE and with Mesa\n"
         "                                into <stem>-mesa.png, write <stem>-diff.png\n"
         "                                (|litgl - mesa| x %g) and report the\n"
@@ -101,7 +104,7 @@ static int parse_args(int argc, char **argv, options *o)
     o->scene = TC_SCENE_TEAPOTS;
     o->width = 500;
     o->height = 600;
-    static const char *const valued[] = {"--scene", "--size", "--out", "--precision",
+    static const char *const valued[] = {"--scene", "--size", "--out", "--precision", "--specular",
                                          "--tess", "--data", "--backend", NULL};
     tc_args args;
     tc_args_init(&args, "litgl-render", argc, argv, valued);
@@ -133,6 +136,13 @@ static int parse_args(int argc, char **argv, options *o)
             if (!parse_precision(value, &o->precision))
                 return bad_usage("unknown precision '%s' (fast, float or double)", value);
             o->precision_name = value;
+        } else if (strcmp(name, "--specular") == 0) {
+            if (strcmp(value, "blinn") == 0)
+                o->specular = LITGL_BLINN;
+            else if (strcmp(value, "phong") == 0)
+                o->specular = LITGL_PHONG;
+            else
+                return bad_usage("unknown specular model '%s' (blinn or phong)", value);
         } else if (strcmp(name, "--tess") == 0) {
             if (!tc_parse_long(value, 1, 8192, &n))
                 return bad_usage("bad tessellation '%s' (an integer 1..8192)", value);
@@ -284,6 +294,8 @@ static int render(const tc_scene *scene, const options *o, bool bypass,
         litglParameteri(LITGL_BYPASS, GL_TRUE);
     if (o->precision)
         litglParameteri(LITGL_PRECISION, o->precision);
+    if (o->specular)
+        litglParameteri(LITGL_SPECULAR, o->specular);
     GLenum e = glGetError();
     if (e != GL_NO_ERROR) {
         surface_close(&s);

@@ -23,6 +23,13 @@ extern "C" {
 #define LITGL_FLOAT 0x1F9011
 #define LITGL_DOUBLE 0x1F9012
 
+/* The specular model, a litgl extension (README, "Specular model"):
+ * GL's Blinn f_i (n.h)^s, or Phong's f_i (r.v)^s with r the reflection of
+ * the light direction about n.  Environment: LITGL_SPECULAR=blinn|phong. */
+#define LITGL_SPECULAR 0x1F9006 /* LITGL_BLINN (default), LITGL_PHONG */
+#define LITGL_BLINN 0x1F9015
+#define LITGL_PHONG 0x1F9016
+
 /* litglGetInteger64v statistics (process-wide totals since start). */
 #define LITGL_LIT_VERTICES 0x1F9020    /* vertices lit by litgl's pipeline */
 #define LITGL_LIT_DRAWS 0x1F9021       /* draws whose vertices litgl lit */

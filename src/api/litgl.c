@@ -16,6 +16,14 @@ GLAPI void APIENTRY litglParameteri(GLenum pname, GLint value)
         }
         c->st.lighting_serial++;
         return;
+    case LITGL_SPECULAR:
+        if (value != LITGL_BLINN && value != LITGL_PHONG) {
+            lgl_state_error(&c->st, GL_INVALID_ENUM);
+            return;
+        }
+        c->phong = value == LITGL_PHONG;
+        c->st.lighting_serial++;
+        return;
     case LITGL_BYPASS:
         if (c->st.in_begin) {
             lgl_state_error(&c->st, GL_INVALID_OPERATION);
@@ -37,6 +45,9 @@ GLAPI void APIENTRY litglGetIntegerv(GLenum pname, GLint *value)
         *value = c->precision == LGL_PRECISION_FAST     ? LITGL_FAST
                  : c->precision == LGL_PRECISION_DOUBLE ? LITGL_DOUBLE
                                                         : LITGL_FLOAT;
+        return;
+    case LITGL_SPECULAR:
+        *value = c->phong ? LITGL_PHONG : LITGL_BLINN;
         return;
     case LITGL_BYPASS:
         *value = c->bypass ? GL_TRUE : GL_FALSE;

@@ -74,6 +74,19 @@ static enum lgl_precision precision_from_env(void)
     return p;
 }
 
+/* LITGL_SPECULAR=blinn|phong: GL's specular model (the default) or
+ * Phong's (lighting.md, "Specular model"). */
+static bool phong_from_env(void)
+{
+    const char *v = getenv("LITGL_SPECULAR");
+    if (!v || !*v || strcmp(v, "blinn") == 0)
+        return false;
+    if (strcmp(v, "phong") == 0)
+        return true;
+    fprintf(stderr, "litgl: LITGL_SPECULAR=%s is not blinn or phong; using blinn\n", v);
+    return false;
+}
+
 static bool env_flag(const char *name)
 {
     const char *v = getenv(name);
@@ -93,6 +106,7 @@ static void make_ready(lgl_context *c)
         abort();
     }
     c->precision = precision_from_env();
+    c->phong = phong_from_env();
     c->bypass = env_flag("LITGL_BYPASS");
     c->plan_serial = 0;
     c->ready = true;

@@ -43,6 +43,7 @@ typedef struct lgl_context {
     bool ready;       /* limits queried and state initialised */
     bool bypass;      /* forward everything untouched */
     enum lgl_precision precision;
+    bool phong;       /* LITGL_SPECULAR: Phong's specular model (lgl_env.phong) */
     lgl_state st;
     lgl_immediate imm;
     lgl_scratch scratch;

@@ -546,6 +546,22 @@ LGL_INLINE V KN(coefficient)(const PLT *pl, const PFT *f, int face, int term, un
     return (f->cm & cm_bit) ? col[c] * C(pl->colour[term][c]) : VS(pl->product[face][term][c]);
 }
 
+/* The general path's Phong factor, log2 max(r.E, 0) (the reference's
+ * reflection_log2): where 2(n.L)(n.E) leaves the range (a long normal
+ * without GL_NORMALIZE), its logarithm is summed from the factors'. */
+LGL_INLINE V KN(reflection_log2)(V nx, V ny, V nz, V lx, V ly, V lz, V ex, V ey, V ez, V ndl)
+{
+    V nde = nx * ex + ny * ey + nz * ez, lde = lx * ex + ly * ey + lz * ez;
+    V product = C(2) * ndl * nde;
+    VI big = ~KN(finite)(product);
+    V r = KN(log2_general)(v_max(product - lde, VS(0)));
+    if (vi_any(big)) {
+        V sum = C(1) + KN(log2_general)(v_max(ndl, VS(0))) + KN(log2_general)(v_max(nde, VS(0)));
+        r = v_sel(big, v_sel(nde > C(0), sum, VS(-INFINITY)), r);
+    }
+    return r;
+}
+
 static void KN(general_vector)(const struct lgl_plan_private *pp, const struct KN(block) *b, int j,
                                struct KN(gface) g[2])
 {
@@ -553,6 +569,7 @@ static void KN(general_vector)(const struct lgl_plan_private *pp, const struct K
     const REAL *m = p->modelview, *N = p->normal_matrix;
     int faces = (pp->bits & LGL_PLAN_TWO_SIDE) ? 2 : 1;
     const V col[4] = {b->col[0][j], b->col[1][j], b->col[2][j], b->col[3][j]};
+    bool phong = pp->bits & LGL_PLAN_PHONG;
 
     /* V = modelview x p; undefined (NaN) when not finite; w >= 0 */
     V x = b->px[j], y = b->py[j], z = b->pz[j], w = b->pw[j];
@@ -646,6 +663,12 @@ static void KN(general_vector)(const struct lgl_plan_private *pp, const struct K
         V hx = lx + ex, hy = ly + ey, hz = lz + ez;
         VI hok = eok & KN(normalize3)(&hx, &hy, &hz, &mm, &len);
         V ndh = nx * hx + ny * hy + nz * hz;
+        V lrv = VS(0); /* Phong: log2 max(r.E, 0), the same for both faces */
+        if (phong) {
+            hok = eok;
+            if (p->face[0].shininess != C(0) || p->face[1].shininess != C(0))
+                lrv = KN(reflection_log2)(nx, ny, nz, lx, ly, lz, ex, ey, ez, ndl);
+        }
         for (int face = 0; face < faces; face++) {
             const PFT *f = &p->face[face];
             struct KN(gface) *gf = &g[face];
@@ -664,7 +687,7 @@ static void KN(general_vector)(const struct lgl_plan_private *pp, const struct K
             VI lit = (dl > C(0)) & hok;
             V factor = as; /* shininess 0: max(n.H, 0)^0 = 1 */
             if (f->shininess != C(0)) {
-                V lh = C(f->shininess) * KN(log2_general)(v_max(C(sign) * ndh, VS(0)));
+                V lh = C(f->shininess) * (phong ? lrv : KN(log2_general)(v_max(C(sign) * ndh, VS(0))));
                 factor = KN(exp2_general)(la + ls + lh);
             }
             factor = v_sel(lit, factor, VS(0));
@@ -774,6 +797,24 @@ LGL_INLINE void KN(fast_accumulate_specular)(struct KN(block) *b, int j, const P
         b->spec[face][c][j] += specular * KN(coefficient)(pl, f, face, LGL_TERM_SPECULAR, LGL_CMP_SPECULAR, col, c);
 }
 
+/* Phong's specular (lighting.md, "Specular model"; the reference's
+ * reflection_log2): max(r.E, 0) with r = 2(n.L)n - L, that is
+ * 2(n.L)(n.E) - L.E, no square root.  The back face's r is the same (-n
+ * twice); only its f_i differs.  r.E is defined wherever L and E are, so
+ * unlike H it adds no check.  For the normals the fast path accepts
+ * (|n|^2 <= 1 + 2^-8) |r| <= 1.008 and (r.E)^128 <= 2.7, not Blinn's 1.3:
+ * the plan's margin (plan_fast_path: 1.3 x coefficient <= BIG / 64) keeps
+ * every term below BIG / 30, still far from it. */
+LGL_INLINE V KN(reflection)(const struct KN(block) *b, int j, V nx, V ny, V nz, V lx, V ly, V lz, V ndl,
+                            bool local)
+{
+    V ex = VS(0), ey = VS(0), ez = VS(1);
+    if (local)
+        ex = b->ex[j], ey = b->ey[j], ez = b->ez[j];
+    V nde = nx * ex + ny * ey + nz * ez, lde = lx * ex + ly * ey + lz * ez;
+    return v_max(C(2) * ndl * nde - lde, VS(0));
+}
+
 /* One light over the block.  POS, ATT, SPOT, SPEC are constants at every
  * call site, so each variant compiles to its own loops with only its work.
  * The work is split into stages, each a loop over the block with the
@@ -790,7 +831,8 @@ LGL_INLINE void KN(fast_light)(const struct lgl_plan_private *pp, const PLT *pl,
     bool spec0 = SPEC && (pl->bits & LGL_PLAN_LIGHT_SPECULAR_FRONT);
     bool spec1 = SPEC && two && (pl->bits & LGL_PLAN_LIGHT_SPECULAR_BACK);
     bool half_const = !POS && !local;
-    if (half_const && !pl->half_ok)
+    bool phong = pp->bits & LGL_PLAN_PHONG;
+    if (half_const && !pl->half_ok && !phong)
         spec0 = spec1 = false; /* H undefined (L = -E): no specular */
     REAL Px = pl->position[0], Py = pl->position[1], Pz = pl->position[2], Pw = pl->position[3];
     REAL sx = -pl->spot_direction[0], sy = -pl->spot_direction[1], sz = -pl->spot_direction[2];
@@ -843,7 +885,9 @@ LGL_INLINE void KN(fast_light)(const struct lgl_plan_private *pp, const PLT *pl,
             continue;
         b->tndl[j] = ndl;
         b->ta[j] = a;
-        if (half_const) {
+        if (phong) {
+            b->tq[0][j] = b->tq[1][j] = KN(reflection)(b, j, nx, ny, nz, lx, ly, lz, ndl, local);
+        } else if (half_const) {
             V ndh = nx * C(pl->half[0]) + ny * C(pl->half[1]) + nz * C(pl->half[2]);
             b->tq[0][j] = v_max(ndh, VS(0));
             b->tq[1][j] = v_max(-ndh, VS(0));
@@ -867,7 +911,7 @@ LGL_INLINE void KN(fast_light)(const struct lgl_plan_private *pp, const PLT *pl,
         const PFT *f = face == 0 ? f0 : f1;
         if (!(face == 0 ? spec0 : spec1))
             continue;
-        REAL e = half_const ? f->shininess : f->half_shininess;
+        REAL e = half_const || phong ? f->shininess : f->half_shininess;
         REAL sign = face == 0 ? C(1) : C(-1);
         for (int j = 0; j < nv; j += PW) {
             V sp[PW];

@@ -80,6 +80,10 @@ typedef struct lgl_env {
     bool normalize;              /* GL_NORMALIZE */
     bool rescale_normal;         /* GL_RESCALE_NORMAL */
     double modelview[16];        /* column-major, current at draw time */
+    /* litgl's extension (lighting.md, "Specular model"): Phong's
+     * f_i (max(r.v, 0))^s, r = 2(n.L)n - L, instead of GL's Blinn
+     * f_i (max(n.H, 0))^s.  False (GL's) by default. */
+    bool phong;
 } lgl_env;
 
 /* Fill *env with the GL defaults of lighting.md (identity modelview, all
@@ -155,6 +159,7 @@ enum lgl_plan_bit {
     LGL_PLAN_NORMALS_ZERO = 1u << 6,   /* singular / non-finite modelview */
     LGL_PLAN_SHINY_FRONT = 1u << 7,    /* front shininess != 0: pow needed */
     LGL_PLAN_SHINY_BACK = 1u << 8,
+    LGL_PLAN_PHONG = 1u << 9,          /* Phong's specular (lgl_env.phong) */
 };
 enum lgl_plan_light_bit {
     LGL_PLAN_LIGHT_ACTIVE = 1u << 0,         /* enabled and able to contribute */

@@ -218,6 +218,10 @@ static void compile_bits(const lgl_env *env, struct lgl_plan_private *p)
         p->bits |= LGL_PLAN_SHINY_FRONT;
     if (p->d.face[1].shiny)
         p->bits |= LGL_PLAN_SHINY_BACK;
+    /* The specular model: the kernels read this bit, nothing else here
+     * depends on it (kernel_body.h, "Phong's specular"). */
+    if (env->phong)
+        p->bits |= LGL_PLAN_PHONG;
 }
 
 static int light_variant(unsigned bits)

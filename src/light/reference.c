@@ -204,14 +204,35 @@ static double spot_log2(const lgl_light_params *l, const struct direction *L)
     return power_log2(fmax(c, 0.0), l->spot_exponent);
 }
 
-/* log2 of f_i * max(n.H, 0)^shininess (-Inf: the factor is 0). */
+/* log2 max(r.E, 0) for Phong's r = 2(n.L)n - L, called with n.L > 0:
+ * r.E = 2(n.L)(n.E) - L.E.  r is not renormalized: it is a unit vector
+ * for a unit n, and for another n the factor uses n as given, as Blinn's
+ * n.H does.  Where 2(n.L)(n.E) leaves double's range (a long normal
+ * without GL_NORMALIZE) L.E, at most 1, is lost in it anyway: the
+ * logarithm of the product is taken as a sum instead.  No NaN: a zero
+ * normal never gets here (n.L = 0), and an undefined product is 0. */
+static double reflection_log2(const double n[3], const double L[3], const double E[3])
+{
+    double ndl = dot3(n, L), nde = dot3(n, E);
+    double product = 2.0 * ndl * nde;
+    if (isfinite(product)) {
+        double rv = product - dot3(L, E);
+        return rv > 0.0 ? log2(rv) : -INFINITY;
+    }
+    return nde > 0.0 ? 1.0 + log2(ndl) + log2(nde) : -INFINITY;
+}
+
+/* log2 of f_i * max(n.H, 0)^shininess (-Inf: the factor is 0), or with
+ * phong set f_i * max(r.E, 0)^shininess. */
 static double specular_factor_log2(const double n[3], const struct direction *L, const struct direction *E,
-                                   double shininess)
+                                   double shininess, bool phong)
 {
     if (!L->ok || !(dot3(n, L->v) > 0.0))
         return -INFINITY; /* f_i = 0: diffuse squashes specular */
     if (!E->ok || !isfinite(shininess))
         return -INFINITY; /* [policy] undefined E; NaN/Inf shininess */
+    if (phong) /* r.E is defined wherever L and E are: no H = 0 case */
+        return shininess == 0.0 ? 0.0 : shininess * reflection_log2(n, L->v, E->v);
     double sum[3] = {L->v[0] + E->v[0], L->v[1] + E->v[1], L->v[2] + E->v[2]};
     struct direction H = direction_of(sum);
     if (!H.ok)
@@ -303,7 +324,7 @@ static void light_face(const lgl_env *env, int face, const struct eye_vertex *vx
         double att_spot = attenuation_log2(l, &g) + spot_log2(l, &g.L);
         double diffuse = g.L.ok ? fmax(dot3(n, g.L.v), 0.0) : 0.0;
         double diffuse_log2 = att_spot + log2(diffuse);
-        double specular_log2 = att_spot + specular_factor_log2(n, &g.L, &vx->E, m.shininess);
+        double specular_log2 = att_spot + specular_factor_log2(n, &g.L, &vx->E, m.shininess, env->phong);
         for (int c = 0; c < 3; c++) {
             accumulate(&sum[c], &carry[c], light_term(att_spot, m.ambient[c] * la[c]));
             accumulate(&sum[c], &carry[c], light_term(diffuse_log2, m.diffuse[c] * ld[c]));

@@ -56,6 +56,7 @@ static const lgl_plan *current_plan(lgl_context *c)
     if (c->plan_serial != s->lighting_serial) {
         lgl_env env = s->env;
         env.color_material = s->color_material;
+        env.phong = c->phong; /* a litgl control, not GL state */
         memcpy(env.modelview, lgl_state_modelview(s), sizeof env.modelview);
         lgl_plan_compile(&c->plan, &env, c->precision);
         c->plan_serial = s->lighting_serial;

@@ -27,3 +27,8 @@ test('env-default', test_env, args: ['float', 'lit'], suite: 'gl',
 test('env-precision-double', test_env, args: ['double', 'lit'], suite: 'gl', env: ['LITGL_PRECISION=double'])
 test('env-precision-fast', test_env, args: ['fast', 'lit'], suite: 'gl', env: ['LITGL_PRECISION=fast'])
 test('env-bypass', test_env, args: ['float', 'bypass'], suite: 'gl', env: ['LITGL_BYPASS=1'])
+
+# LITGL_SPECULAR (Phong's specular, a litgl extension) through GL.
+test_phong_gl = executable('test_phong', 'test_phong.c', link_with: gl_harness, dependencies: gl_test_deps)
+test('phong-default', test_phong_gl, args: ['blinn'], suite: 'gl', env: ['LITGL_SPECULAR=', 'LITGL_BYPASS='])
+test('phong-env', test_phong_gl, args: ['phong'], suite: 'gl', env: ['LITGL_SPECULAR=phong', 'LITGL_BYPASS='])

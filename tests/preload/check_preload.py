@@ -68,7 +68,8 @@ def run_rc(cmd, env=None, timeout=120, what=None):
     # meson test's LD_LIBRARY_PATH names build folders: a program must
     # find its libraries the way it would outside the build.
     for k in ("LD_PRELOAD", "LD_LIBRARY_PATH", "LITGL_STATS", "LITGL_BYPASS", "LITGL_CAPTURE",
-              "LITGL_CAPTURE_FRAMES", "LITGL_PRECISION", "LITGL_DEBUG", "LITGL_OVERLAP"):
+              "LITGL_CAPTURE_FRAMES", "LITGL_PRECISION", "LITGL_DEBUG", "LITGL_OVERLAP",
+              "LITGL_SPECULAR"):
         full_env.pop(k, None)
     full_env.update(env or {})
     shown = " ".join(f"{k}={v}" for k, v in (env or {}).items())
@@ -408,11 +409,16 @@ def t_threads_tsan(e):
 
 def t_litgl_run(e):
     out, _ = run([e.litgl_run, "--help"])
-    for opt in ("--precision", "--stats", "--bypass", "--capture", "--frames", "--overlap", "--debug", "--lib"):
+    for opt in ("--precision", "--specular", "--stats", "--bypass", "--capture", "--frames", "--overlap", "--debug",
+                "--lib"):
         check(opt in out, f"--help documents {opt}")
     run([e.litgl_run, "--bogus", "true"], expect_rc=125)
     run([e.litgl_run, "--precision", "quad", "true"], expect_rc=125)
     run([e.litgl_run, "--overlap", "-1", "true"], expect_rc=125)
+    run([e.litgl_run, "--specular", "cook-torrance", "true"], expect_rc=125)
+    for model in ("blinn", "phong"):
+        out, _ = run([e.litgl_run, "--lib", e.lib, f"--specular={model}", "--", "sh", "-c", "echo $LITGL_SPECULAR"])
+        check(out.split() == [model], f"--specular {model} sets LITGL_SPECULAR")
     run([e.litgl_run, "--lib", "/nonexistent/liblitgl.so", "true"], expect_rc=125)
     out, _ = run([e.litgl_run, "--lib", e.lib, "--print-lib"])
     check(out.strip() == e.lib, "--print-lib names the library")

@@ -6,4 +6,5 @@ if is_variable('litgl_render')
     suite: 'tools', timeout: 300)
   test('render-teapots-double', python, args: [check_render, litgl_render, '--precision', 'double'],
     suite: 'tools', timeout: 300)
+  test('render-specular', python, args: [files('check_specular.py'), litgl_render], suite: 'tools', timeout: 300)
 endif
