@@ -18,9 +18,11 @@
 #include <sys/stat.h>
 
 #include "bench/bench.h"
+#include "bench/trade.h"
 #include "common/util.h"
 
 static const char *const precision_names[3] = {"fast", "float", "double"};
+static bool trade_only; /* --trade */
 
 void bench_csv_row(bench_csv *csv, const char *section, const char *subject, const char *mode,
                    const char *precision, const char *isa, const char *metric, double value)
@@ -36,6 +38,7 @@ static void usage(FILE *f)
             "DIR/litgl-bench.png (gnuplot).\n"
             "  --quick      tiny sizes and few repetitions (the smoke test)\n"
             "  --kernel     the light core's throughput and error only (no frames, no plot)\n"
+            "  --trade      the adaptive-shading trade only (tools/bench/trade.c: DIR/litgl-trade.png)\n"
             "  --reps N     repetitions per timing, the median is kept (default 15)\n"
             "  --size WxH   frame size (default 512x512)\n"
             "  --out DIR    output directory (default .)\n"
@@ -53,6 +56,8 @@ static int parse(int argc, char **argv, bench_options *o)
             o->quick = true;
         } else if (strcmp(a, "--kernel") == 0) {
             o->kernel_only = true;
+        } else if (strcmp(a, "--trade") == 0) {
+            trade_only = true;
         } else if (strcmp(a, "--reps") == 0 && v) {
             o->reps = atoi(v), i++;
         } else if (strcmp(a, "--size") == 0 && v && sscanf(v, "%dx%d", &o->width, &o->height) == 2) {
@@ -230,8 +235,17 @@ int main(int argc, char **argv)
            lgl_isa_supported(LGL_ISA_SSE2) ? " sse2" : "", lgl_isa_supported(LGL_ISA_AVX2) ? " avx2" : "",
            lgl_isa_supported(LGL_ISA_AVX512) ? " avx512" : "", o.reps, o.quick ? ", quick sizes" : "");
     static bench_results r;
+    static trade_results tr;
     fflush(stdout);
-    if (bench_kernels(&o, &csv, &r) || (!o.kernel_only && bench_frames(&o, &csv, &r))) {
+    if (trade_only) {
+        rc = bench_trade(&o, &csv, &tr);
+        fclose(csv.f);
+        if (rc)
+            return 1;
+        bench_trade_print(&o, &tr);
+        return bench_trade_plot(&o, &tr) ? 1 : 0;
+    }
+    if (bench_kernels(&o, &csv, &r) || (!o.kernel_only && (bench_frames(&o, &csv, &r) || bench_trade(&o, &csv, &tr)))) {
         fclose(csv.f);
         return 1;
     }
@@ -241,5 +255,6 @@ int main(int argc, char **argv)
         return 0;
     }
     print_tables(&o, &r);
-    return plot(&o, &r) ? 1 : 0;
+    bench_trade_print(&o, &tr);
+    return plot(&o, &r) || bench_trade_plot(&o, &tr) ? 1 : 0;
 }

@@ -77,8 +77,10 @@ endif
 # timings.
 if is_variable('litgl_dep')
   litgl_bench = executable('litgl-bench',
-    files('litgl-bench.c', 'bench/kernel.c', 'bench/frame.c'),
+    files('litgl-bench.c', 'bench/kernel.c', 'bench/frame.c', 'bench/trade.c', 'bench/trade_report.c'),
     dependencies: [litgl_dep, light_dep, tools_common_dep, osmesa_dep, thread_dep, m_dep],
+    # the trade runs conformance/oracle.c's program (LITGL_ORACLE overrides)
+    c_args: ['-DLITGL_BENCH_ORACLE="' + (meson.project_build_root() / 'conformance' / 'litgl-oracle') + '"'],
   )
   # The pass-through probe, with litgl and without (bench/passthrough.sh
   # counts their instructions per frame under callgrind).
