@@ -36,6 +36,7 @@ typedef struct options {
     bool mesa, compare, strict, immediate;
     GLint precision; /* 0: litgl's default */
     const char *precision_name;
+    GLint specular; /* LITGL_BLINN, LITGL_PHONG; 0: litgl's default */
     int tess; /* 0: the scene's default */
     GLint shading;       /* 0: litgl's default */
     float tolerance;     /* 0: litgl's default */
@@ -66,6 +67,8 @@ static void usage(FILE *f)
         "                                each draw's own vertices\n"
         "  --time N                      draw N more frames and print the median\n"
         "                                frame time\n"
+        "  --specular blinn|phong        litgl's specular model: GL's Blinn\n"
+        "                                (n.h)^s or Phong's (r.v)^s (an extension)\n"
         "  --compare                     render with litgl into FILE and with Mesa\n"
         "                                into <stem>-mesa.png, write <stem>-diff.png\n"
         "                                (|litgl - mesa| x %g) and report the\n"
@@ -115,7 +118,7 @@ static int parse_args(int argc, char **argv, options *o)
     o->width = 500;
     o->height = 600;
     o->refine_budget = -1;
-    static const char *const valued[] = {"--scene", "--size", "--out", "--precision", "--shading",
+    static const char *const valued[] = {"--scene", "--size", "--out", "--precision", "--specular", "--shading",
                                          "--tolerance", "--refine-budget", "--time",
                                          "--tess", "--data", "--backend", NULL};
     tc_args args;
@@ -170,6 +173,13 @@ static int parse_args(int argc, char **argv, options *o)
             if (!tc_parse_long(value, 1, 100000, &n))
                 return bad_usage("bad frame count '%s' (an integer 1..100000)", value);
             o->time_frames = (int)n;
+        } else if (strcmp(name, "--specular") == 0) {
+            if (strcmp(value, "blinn") == 0)
+                o->specular = LITGL_BLINN;
+            else if (strcmp(value, "phong") == 0)
+                o->specular = LITGL_PHONG;
+            else
+                return bad_usage("unknown specular model '%s' (blinn or phong)", value);
         } else if (strcmp(name, "--tess") == 0) {
             if (!tc_parse_long(value, 1, 8192, &n))
                 return bad_usage("bad tessellation '%s' (an integer 1..8192)", value);
@@ -356,6 +366,8 @@ static int render(const tc_scene *scene, const options *o, bool bypass,
         litglParameterf(LITGL_TOLERANCE, o->tolerance);
     if (o->refine_budget >= 0)
         litglParameterf(LITGL_REFINE_BUDGET, o->refine_budget);
+    if (o->specular)
+        litglParameteri(LITGL_SPECULAR, o->specular);
     GLenum e = glGetError();
     if (e != GL_NO_ERROR) {
         surface_close(&s);
