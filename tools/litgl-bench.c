@@ -36,6 +36,7 @@ static void usage(FILE *f)
             "DIR/litgl-bench.png (gnuplot).\n"
             "  --quick      tiny sizes and few repetitions (the smoke test)\n"
             "  --kernel     the light core's throughput and error only (no frames, no plot)\n"
+            "  --small      the small-draw scene only (--objects N, default 5000; --vertices V, default 36)\n"
             "  --reps N     repetitions per timing, the median is kept (default 15)\n"
             "  --size WxH   frame size (default 512x512)\n"
             "  --out DIR    output directory (default .)\n"
@@ -53,6 +54,12 @@ static int parse(int argc, char **argv, bench_options *o)
             o->quick = true;
         } else if (strcmp(a, "--kernel") == 0) {
             o->kernel_only = true;
+        } else if (strcmp(a, "--small") == 0) {
+            o->small_only = true;
+        } else if (strcmp(a, "--objects") == 0 && v) {
+            o->small_objects = atoi(v), i++;
+        } else if (strcmp(a, "--vertices") == 0 && v) {
+            o->small_vertices = atoi(v), i++;
         } else if (strcmp(a, "--reps") == 0 && v) {
             o->reps = atoi(v), i++;
         } else if (strcmp(a, "--size") == 0 && v && sscanf(v, "%dx%d", &o->width, &o->height) == 2) {
@@ -230,7 +237,17 @@ int main(int argc, char **argv)
            lgl_isa_supported(LGL_ISA_SSE2) ? " sse2" : "", lgl_isa_supported(LGL_ISA_AVX2) ? " avx2" : "",
            lgl_isa_supported(LGL_ISA_AVX512) ? " avx512" : "", o.reps, o.quick ? ", quick sizes" : "");
     static bench_results r;
+    static bench_small_results small;
     fflush(stdout);
+    if (!o.kernel_only && bench_small_section(&o, &csv, &small)) {
+        fclose(csv.f);
+        return 1;
+    }
+    if (o.small_only) {
+        fclose(csv.f);
+        bench_small_print(&o, &small);
+        return 0;
+    }
     if (bench_kernels(&o, &csv, &r) || (!o.kernel_only && bench_frames(&o, &csv, &r))) {
         fclose(csv.f);
         return 1;
@@ -241,5 +258,6 @@ int main(int argc, char **argv)
         return 0;
     }
     print_tables(&o, &r);
+    bench_small_print(&o, &small);
     return plot(&o, &r) ? 1 : 0;
 }

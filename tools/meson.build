@@ -77,7 +77,7 @@ endif
 # timings.
 if is_variable('litgl_dep')
   litgl_bench = executable('litgl-bench',
-    files('litgl-bench.c', 'bench/kernel.c', 'bench/frame.c'),
+    files('litgl-bench.c', 'bench/kernel.c', 'bench/frame.c', 'bench/smalldraw.c'),
     dependencies: [litgl_dep, light_dep, tools_common_dep, osmesa_dep, thread_dep, m_dep],
   )
   # The pass-through probe, with litgl and without (bench/passthrough.sh

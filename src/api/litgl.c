@@ -14,7 +14,6 @@ GLAPI void APIENTRY litglParameteri(GLenum pname, GLint value)
         case LITGL_DOUBLE: c->precision = LGL_PRECISION_DOUBLE; break;
         default: lgl_state_error(&c->st, GL_INVALID_ENUM); return;
         }
-        c->st.lighting_serial++;
         return;
     case LITGL_BYPASS:
         if (c->st.in_begin) {

@@ -94,7 +94,7 @@ static void make_ready(lgl_context *c)
     }
     c->precision = precision_from_env();
     c->bypass = env_flag("LITGL_BYPASS");
-    c->plan_serial = 0;
+    c->plan.priv.valid = false; /* compiled at the first lit draw */
     c->ready = true;
 }
 

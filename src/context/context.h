@@ -50,7 +50,6 @@ typedef struct lgl_context {
     lgl_attrib_stacks attrib;
     lgl_twoside twoside;
     lgl_plan plan;
-    uint64_t plan_serial; /* st.lighting_serial the plan was built from */
     struct lgl_context *next;
 } lgl_context;
 

@@ -124,6 +124,18 @@ typedef struct lgl_plan {
 /* Compile a plan from the state.  Call on state change, never per vertex. */
 void lgl_plan_compile(lgl_plan *plan, const lgl_env *env, enum lgl_precision precision);
 
+/* Bring a plan up to date with the state: the one place where a plan
+ * follows its state.  The state is compared, part by part, with the copy
+ * the plan was built from, and only what depends on a changed part is
+ * computed again: a modelview whose upper 3x3 is unchanged (a translation)
+ * is copied, a changed 3x3 (a rotation, a scale) gives a new normal matrix
+ * only, a material change the light x material products and the scene
+ * colour; anything else (lights, light model, enables, precision)
+ * compiles the plan again.  A zeroed plan is compiled.  Cheap when nothing
+ * changed (a comparison): call before every lit draw.  Same result,
+ * bit for bit, as lgl_plan_compile. */
+void lgl_plan_update(lgl_plan *plan, const lgl_env *env, enum lgl_precision precision);
+
 /* Light a batch through a plan. */
 void lgl_light_batch(const lgl_plan *plan, const lgl_vertex_batch *in, lgl_lit_batch *out);
 

@@ -15,6 +15,7 @@
  * (plan_fast_path below).
  */
 #include <float.h>
+#include <stddef.h>
 #include <string.h>
 
 #include "light_internal.h"
@@ -351,15 +352,130 @@ void lgl_plan_compile(lgl_plan *plan, const lgl_env *env, enum lgl_precision pre
         const lgl_light_params *l = &env->light[i];
         struct lgl_plan_light_d *pl = &d->light[p->light_count];
         memset(pl, 0, sizeof *pl);
-        if (!l->enabled || !compile_light_geometry(l, pl) || !compile_light_colours(env, l, d, pl))
+        if (!l->enabled || !compile_light_geometry(l, pl))
             continue;
+        if (!compile_light_colours(env, l, d, pl)) {
+            p->colour_dropped |= 1u << i;
+            continue;
+        }
         pl->bits |= LGL_PLAN_LIGHT_ACTIVE;
         pl->variant = light_variant(pl->bits);
         p->light_bits[i] = pl->bits;
+        p->light_index[p->light_count] = i;
         p->light_count++;
     }
     p->fast_path = plan_fast_path(p);
     round_plan(p);
+    p->valid = true;
+}
+
+/* ---- following the state: what each part of it feeds ------------------- */
+
+/* Bitwise equality of n doubles: a value that changes at all (NaN, -0)
+ * counts as changed. */
+static bool same(const double *a, const double *b, size_t n)
+{
+    return memcmp(a, b, n * sizeof(double)) == 0;
+}
+
+static bool same_light(const lgl_light_params *a, const lgl_light_params *b)
+{
+    return a->enabled == b->enabled && same(a->ambient, b->ambient, 4) && same(a->diffuse, b->diffuse, 4) &&
+           same(a->specular, b->specular, 4) && same(a->position, b->position, 4) &&
+           same(a->spot_direction, b->spot_direction, 3) && same(&a->spot_exponent, &b->spot_exponent, 1) &&
+           same(&a->spot_cutoff, &b->spot_cutoff, 1) && same(a->attenuation, b->attenuation, 3);
+}
+
+static bool same_material(const lgl_material_params *a, const lgl_material_params *b)
+{
+    return same(a->emission, b->emission, 4) && same(a->ambient, b->ambient, 4) && same(a->diffuse, b->diffuse, 4) &&
+           same(a->specular, b->specular, 4) && same(&a->shininess, &b->shininess, 1);
+}
+
+/* Everything but the modelview and the materials: what, changed, compiles
+ * the plan again.  Every field of lgl_env is compared here or below; the
+ * size check makes a new field fail to build until it is. */
+_Static_assert(sizeof(lgl_light_params) == 25 * sizeof(double) && sizeof(lgl_material_params) == 17 * sizeof(double) &&
+                   offsetof(lgl_env, modelview) == offsetof(lgl_env, scene_ambient) + 6 * sizeof(double) &&
+                   sizeof(lgl_env) == offsetof(lgl_env, modelview) + 16 * sizeof(double),
+               "lgl_env has a field that plan.c's comparisons (same_light, same_material, same_shape_inputs) do not read");
+
+static bool same_shape_inputs(const lgl_env *a, const lgl_env *b)
+{
+    for (int i = 0; i < LGL_MAX_LIGHTS; i++)
+        if (!same_light(&a->light[i], &b->light[i]))
+            return false;
+    return same(a->scene_ambient, b->scene_ambient, 4) && a->local_viewer == b->local_viewer &&
+           a->two_side == b->two_side && a->separate_specular == b->separate_specular &&
+           a->color_material == b->color_material && a->cm_faces == b->cm_faces && a->cm_mode == b->cm_mode &&
+           a->normalize == b->normalize && a->rescale_normal == b->rescale_normal;
+}
+
+/* The upper 3x3 of a column-major 4x4: what the normal matrix reads. */
+static bool same_upper3x3(const double *a, const double *b)
+{
+    return same(a, b, 3) && same(a + 4, b + 4, 3) && same(a + 8, b + 8, 3);
+}
+
+static void update_modelview(lgl_plan *plan, const lgl_env *env)
+{
+    struct lgl_plan_private *p = &plan->priv;
+    if (!same_upper3x3(env->modelview, plan->env.modelview)) {
+        p->bits &= ~(unsigned)LGL_PLAN_NORMALS_ZERO;
+        compile_normal_matrix(env, p);
+        to_float_n(p->f.normal_matrix, p->d.normal_matrix, 9);
+    }
+    memcpy(plan->env.modelview, env->modelview, sizeof plan->env.modelview);
+    memcpy(p->d.modelview, env->modelview, sizeof p->d.modelview);
+    to_float_n(p->f.modelview, p->d.modelview, 16);
+}
+
+/* New materials: the faces, the light x material products and with them
+ * the specular bits, variants and the fast path.  False when the set of
+ * contributing lights changes: then the plan is compiled whole. */
+static bool update_materials(lgl_plan *plan, const lgl_env *env)
+{
+    struct lgl_plan_private *p = &plan->priv;
+    struct lgl_plan_real_d *d = &p->d;
+    if (p->colour_dropped)
+        return false;
+    compile_face(env, 0, &d->face[0]);
+    compile_face(env, 1, &d->face[1]);
+    p->bits &= LGL_PLAN_NORMALS_ZERO;
+    compile_bits(env, p);
+    for (int k = 0; k < p->light_count; k++) {
+        struct lgl_plan_light_d *pl = &d->light[k];
+        int i = p->light_index[k];
+        pl->bits &= ~(unsigned)(LGL_PLAN_LIGHT_SPECULAR_FRONT | LGL_PLAN_LIGHT_SPECULAR_BACK);
+        if (!compile_light_colours(env, &env->light[i], d, pl))
+            return false;
+        pl->variant = light_variant(pl->bits);
+        p->light_bits[i] = pl->bits;
+    }
+    p->fast_path = plan_fast_path(p);
+    for (int face = 0; face < 2; face++)
+        round_face(&p->f.face[face], &d->face[face]);
+    for (int k = 0; k < p->light_count; k++)
+        round_light(&p->f.light[k], &d->light[k]);
+    memcpy(plan->env.material, env->material, sizeof plan->env.material);
+    return true;
+}
+
+void lgl_plan_update(lgl_plan *plan, const lgl_env *env, enum lgl_precision precision)
+{
+    if (!plan->priv.valid || plan->precision != precision || !same_shape_inputs(env, &plan->env)) {
+        lgl_plan_compile(plan, env, precision);
+        return;
+    }
+    if (!same_material(&env->material[0], &plan->env.material[0]) ||
+        !same_material(&env->material[1], &plan->env.material[1])) {
+        if (!update_materials(plan, env)) {
+            lgl_plan_compile(plan, env, precision);
+            return;
+        }
+    }
+    if (!same(env->modelview, plan->env.modelview, 16))
+        update_modelview(plan, env);
 }
 
 unsigned lgl_plan_bits(const lgl_plan *plan)

@@ -84,6 +84,15 @@ struct lgl_plan_real_f { LGL_PLAN_REAL_FIELDS(float, f) };
 struct lgl_plan_real_d { LGL_PLAN_REAL_FIELDS(double, d) };
 
 struct lgl_plan_private {
+    bool valid;       /* compiled at least once (a zeroed plan is not) */
+    /* Enabled lights dropped only because no term could be non-zero: a
+     * material change may bring them back (bit i: GL light i). */
+    unsigned colour_dropped;
+    int light_index[LGL_PLAN_MAX_LIGHTS];     /* GL index of each packed light */
+    /* The plan's shape, what selects the kernel's loops: bits, the
+     * variant of each light (LGL_VARIANT_*), light_count, fast_path.  The
+     * rest are its parameters.  lgl_plan_update recomputes the shape with
+     * the parameters it depends on. */
     unsigned bits;                            /* LGL_PLAN_* */
     unsigned light_bits[LGL_PLAN_MAX_LIGHTS]; /* by GL light index */
     int light_count;                          /* active lights, packed */

@@ -88,7 +88,6 @@ GLenum lgl_attrib_pop(lgl_attrib_stacks *a, lgl_state *s, GLuint *list_base)
         memcpy(s->texgen, l->texgen, sizeof s->texgen);
     if (m & GL_LIST_BIT)
         *list_base = l->list_base;
-    s->lighting_serial++;
     return GL_NO_ERROR;
 }
 

@@ -28,7 +28,6 @@ bool lgl_state_set_enable(lgl_state *s, GLenum cap, bool on)
     /* Enabling colour material makes the current colour the material at once. */
     if (cap == GL_COLOR_MATERIAL && on && !was)
         lgl_state_apply_color_material(s, s->color);
-    s->lighting_serial++;
     return true;
 }
 

@@ -5,8 +5,6 @@
 
 #include "state.h"
 
-static void touch(lgl_state *s) { s->lighting_serial++; }
-
 static void copy4(double dst[4], const double src[4]) { memcpy(dst, src, 4 * sizeof(double)); }
 
 /* Points transform by the whole modelview; directions by its upper 3x3. */
@@ -99,7 +97,6 @@ GLenum lgl_state_light(lgl_state *s, GLenum light, GLenum pname, const double *p
         l->attenuation[pname - GL_CONSTANT_ATTENUATION] = p[0];
         break;
     }
-    touch(s);
     return GL_NO_ERROR;
 }
 
@@ -128,7 +125,6 @@ GLenum lgl_state_light_model(lgl_state *s, GLenum pname, const double *p, bool s
     default:
         return GL_INVALID_ENUM;
     }
-    touch(s);
     return GL_NO_ERROR;
 }
 
@@ -199,7 +195,6 @@ GLenum lgl_state_material(lgl_state *s, GLenum face, GLenum pname, const double 
             apply &= ~owned;
         set_material(m, apply, p);
     }
-    touch(s);
     return GL_NO_ERROR;
 }
 
@@ -222,7 +217,6 @@ void lgl_state_apply_color_material(lgl_state *s, const float color[4])
     for (int f = 0; f < 2; f++)
         if (faces & (1 << f))
             set_material(&s->env.material[f], params, v);
-    touch(s);
 }
 
 GLenum lgl_state_color_material(lgl_state *s, GLenum face, GLenum mode)
@@ -235,7 +229,6 @@ GLenum lgl_state_color_material(lgl_state *s, GLenum face, GLenum mode)
     s->env.cm_mode = cm_mode_of(mode);
     if (s->color_material)
         lgl_state_apply_color_material(s, s->color);
-    touch(s);
     return GL_NO_ERROR;
 }
 

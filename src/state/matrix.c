@@ -125,12 +125,6 @@ GLenum lgl_state_matrix_mode(lgl_state *s, GLenum mode)
     return GL_NO_ERROR;
 }
 
-static void after_change(lgl_state *s, const lgl_mstack *st)
-{
-    if (st == &s->modelview)
-        s->lighting_serial++;
-}
-
 GLenum lgl_state_load(lgl_state *s, const double m[16])
 {
     GLenum err;
@@ -138,7 +132,6 @@ GLenum lgl_state_load(lgl_state *s, const double m[16])
     if (!st)
         return err;
     memcpy(st->m[st->depth - 1], m, 16 * sizeof(double));
-    after_change(s, st);
     return GL_NO_ERROR;
 }
 
@@ -150,7 +143,6 @@ GLenum lgl_state_mult(lgl_state *s, const double m[16])
         return err;
     double *top = st->m[st->depth - 1];
     lgl_mat_mul(top, top, m);
-    after_change(s, st);
     return GL_NO_ERROR;
 }
 
@@ -176,7 +168,6 @@ GLenum lgl_state_pop(lgl_state *s)
     if (st->depth <= 1)
         return GL_STACK_UNDERFLOW;
     st->depth--;
-    after_change(s, st);
     return GL_NO_ERROR;
 }
 

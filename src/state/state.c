@@ -64,7 +64,6 @@ bool lgl_state_init(lgl_state *s, const lgl_limits *limits)
     for (int u = 0; u < LGL_MAX_TEXTURE_UNITS; u++)
         s->texcoord_array[u] = defaults;
     s->error = GL_NO_ERROR;
-    s->lighting_serial = 1;
     return true;
 }
 

@@ -66,7 +66,6 @@ typedef struct lgl_state {
     bool in_begin;
     GLenum error; /* the latched error, GL_NO_ERROR when none */
     lgl_limits limits;
-    uint64_t lighting_serial; /* bumped whenever anything in env changes */
     unsigned texgen[LGL_MAX_TEXTURE_UNITS]; /* GL_TEXTURE_GEN_S..Q enables, bits 0..3 */
 
     /* glLockArraysEXT (src/api/arrays.c): litgl's emitter unlocks the

@@ -49,17 +49,15 @@ static bool scratch_reserve(lgl_scratch *sc, size_t n)
     return true;
 }
 
-/* The plan follows the state: rebuilt when anything lighting reads changed. */
+/* The plan follows the state: lgl_plan_update compares what it was built
+ * from with the state and recomputes what changed (the one place a plan is
+ * invalidated; no setter marks anything). */
 static const lgl_plan *current_plan(lgl_context *c)
 {
     lgl_state *s = &c->st;
-    if (c->plan_serial != s->lighting_serial) {
-        lgl_env env = s->env;
-        env.color_material = s->color_material;
-        memcpy(env.modelview, lgl_state_modelview(s), sizeof env.modelview);
-        lgl_plan_compile(&c->plan, &env, c->precision);
-        c->plan_serial = s->lighting_serial;
-    }
+    s->env.color_material = s->color_material;
+    memcpy(s->env.modelview, lgl_state_modelview(s), sizeof s->env.modelview);
+    lgl_plan_update(&c->plan, &s->env, c->precision);
     return &c->plan;
 }
 
@@ -81,13 +79,14 @@ void lgl_light_range(lgl_context *c, const lgl_lit_source *src, size_t first, si
                      const lgl_lit_batch *out)
 {
     /* CHUNK * SOA_COMPONENTS, see lgl_scratch_outputs */
+    current_plan(c);
     lgl_light_range_soa(c, src, first, count, out, c->scratch.soa);
 }
 
 void lgl_light_range_soa(lgl_context *c, const lgl_lit_source *src, size_t first, size_t count,
                          const lgl_lit_batch *out, float *soa)
 {
-    const lgl_plan *plan = current_plan(c);
+    const lgl_plan *plan = &c->plan; /* current: read-only here, for a second thread too */
     const lgl_state *s = &c->st;
     float *pos[4] = {soa, soa + CHUNK, soa + 2 * CHUNK, soa + 3 * CHUNK};
     float *nrm[3] = {soa + 4 * CHUNK, soa + 5 * CHUNK, soa + 6 * CHUNK};

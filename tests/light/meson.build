@@ -10,6 +10,7 @@ light_tests = [
   'test_isa',
   'test_fast',
   'test_range',
+  'test_plan_update',
 ]
 
 foreach t : light_tests

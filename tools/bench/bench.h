@@ -26,6 +26,9 @@ typedef struct bench_options {
     int width, height;
     const char *out; /* directory for CSV, PNG, the gnuplot script */
     const char *data;
+    bool small_only;    /* --small: the small-draw scene alone */
+    int small_objects;  /* --objects N (0: default 5000) */
+    int small_vertices; /* --vertices V (0: default 36) */
 } bench_options;
 
 /* One CSV row: section, subject, mode, precision, isa, metric, value. */
@@ -74,6 +77,23 @@ enum {
 extern const char *const bench_mode_names[MODE_COUNT];
 enum { SCENE_SPHERE8, SCENE_TEAPOTS, SCENE_BUNNY, SCENE_COUNT };
 extern const char *const bench_scene_names[SCENE_COUNT];
+
+/* The small-draw scene (smalldraw.c): paths x modes, CPU ms per frame. */
+enum { SMALL_ARRAYS, SMALL_IMMEDIATE, SMALL_LIST, SMALL_PATH_COUNT };
+enum { SMALL_LITGL, SMALL_MESA_LIT, SMALL_MESA_UNLIT, SMALL_MODE_COUNT };
+extern const char *const bench_small_path_names[SMALL_PATH_COUNT];
+extern const char *const bench_small_mode_names[SMALL_MODE_COUNT];
+typedef struct bench_small_results {
+    int objects, vertices;
+    double ms[SMALL_PATH_COUNT][SMALL_MODE_COUNT];
+    long differing_bytes[SMALL_PATH_COUNT]; /* litgl lit against Mesa lit, last frame */
+    int max_difference[SMALL_PATH_COUNT];
+} bench_small_results;
+/* Needs LP_NUM_THREADS=0 set before the process's first OSMesa context. */
+int bench_small(const bench_options *o, bench_small_results *r);
+/* The scene measured (in a child process unless --small), CSV rows written. */
+int bench_small_section(const bench_options *o, bench_csv *csv, bench_small_results *r);
+void bench_small_print(const bench_options *o, const bench_small_results *r);
 
 int bench_kernels(const bench_options *o, bench_csv *csv, bench_results *r);
 int bench_frames(const bench_options *o, bench_csv *csv, bench_results *r);
