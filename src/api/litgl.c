@@ -16,7 +16,6 @@ GLAPI void APIENTRY litglParameteri(GLenum pname, GLint value)
         case LITGL_DOUBLE: c->precision = LGL_PRECISION_DOUBLE; break;
         default: lgl_state_error(&c->st, GL_INVALID_ENUM); return;
         }
-        c->st.lighting_serial++;
         return;
     case LITGL_SPECULAR:
         if (value != LITGL_BLINN && value != LITGL_PHONG) {
@@ -24,7 +23,6 @@ GLAPI void APIENTRY litglParameteri(GLenum pname, GLint value)
             return;
         }
         c->phong = value == LITGL_PHONG;
-        c->st.lighting_serial++;
         return;
     case LITGL_BYPASS:
         if (c->st.in_begin) {

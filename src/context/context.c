@@ -109,7 +109,7 @@ static void make_ready(lgl_context *c)
     c->phong = phong_from_env();
     c->bypass = env_flag("LITGL_BYPASS");
     lgl_refine_controls_from_env(&c->adaptive, &c->tolerance, &c->refine_budget);
-    c->plan_serial = 0;
+    c->plan.priv.valid = false; /* compiled at the first lit draw */
     c->ready = true;
 }
 

@@ -51,7 +51,6 @@ typedef struct lgl_context {
     lgl_attrib_stacks attrib;
     lgl_twoside twoside;
     lgl_plan plan;
-    uint64_t plan_serial; /* st.lighting_serial the plan was built from */
     /* Adaptive shading (LITGL_SHADING, LITGL_TOLERANCE, LITGL_REFINE_BUDGET)
      * and its scratch (src/vertex/refine_draw.c). */
     bool adaptive;

@@ -79,11 +79,11 @@ typedef struct lgl_env {
     enum lgl_cm_mode cm_mode;
     bool normalize;              /* GL_NORMALIZE */
     bool rescale_normal;         /* GL_RESCALE_NORMAL */
-    double modelview[16];        /* column-major, current at draw time */
     /* litgl's extension (lighting.md, "Specular model"): Phong's
      * f_i (max(r.v, 0))^s, r = 2(n.L)n - L, instead of GL's Blinn
      * f_i (max(n.H, 0))^s.  False (GL's) by default. */
     bool phong;
+    double modelview[16];        /* column-major, current at draw time */
 } lgl_env;
 
 /* Fill *env with the GL defaults of lighting.md (identity modelview, all
@@ -127,6 +127,18 @@ typedef struct lgl_plan {
 
 /* Compile a plan from the state.  Call on state change, never per vertex. */
 void lgl_plan_compile(lgl_plan *plan, const lgl_env *env, enum lgl_precision precision);
+
+/* Bring a plan up to date with the state: the one place where a plan
+ * follows its state.  The state is compared, part by part, with the copy
+ * the plan was built from, and only what depends on a changed part is
+ * computed again: a modelview whose upper 3x3 is unchanged (a translation)
+ * is copied, a changed 3x3 (a rotation, a scale) gives a new normal matrix
+ * only, a material change the light x material products and the scene
+ * colour; anything else (lights, light model, enables, precision)
+ * compiles the plan again.  A zeroed plan is compiled.  Cheap when nothing
+ * changed (a comparison): call before every lit draw.  Same result,
+ * bit for bit, as lgl_plan_compile. */
+void lgl_plan_update(lgl_plan *plan, const lgl_env *env, enum lgl_precision precision);
 
 /* Light a batch through a plan. */
 void lgl_light_batch(const lgl_plan *plan, const lgl_vertex_batch *in, lgl_lit_batch *out);

@@ -11,6 +11,7 @@ light_tests = [
   'test_fast',
   'test_range',
   'test_phong',
+  'test_plan_update',
 ]
 
 foreach t : light_tests
