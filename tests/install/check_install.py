@@ -201,7 +201,7 @@ def t_compare_screensavers(a):
     ensure_package("/usr/libexec/xscreensaver/superquadrics", "xscreensaver-gl")
     s = Stage(a, "compare-screensavers")
     for hack in SCREENSAVERS:
-        compare(s, hack, [f"/usr/libexec/xscreensaver/{hack}", "-window"], 3, 3)
+        compare(s, hack, [f"/usr/libexec/xscreensaver/{hack}", "-window"], 3, 2)
 
 
 TESTS = {
