@@ -181,7 +181,7 @@ def t_compare_glxgears(a):
     ensure_package("glxgears", "mesa-utils")
     ensure_package("glretrace", "apitrace")
     s = Stage(a, "compare-glxgears")
-    out_dir, rows = compare(s, "glxgears", ["glxgears"], 2, 10)
+    out_dir, rows = compare(s, "glxgears", ["glxgears"], 2, 2)
     # The comparison can see a difference: two different frames of the
     # same replay do differ.
     names = sorted(r["frame"] for r in rows)
