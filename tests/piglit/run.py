@@ -221,7 +221,8 @@ def mesa_results(tests, args, env, piglit_v, mesa_v):
     """Mesa's results, from the cache where it has them (same piglit, same
     Mesa, same command)."""
     os.makedirs(args.cache, exist_ok=True)
-    safe = re.sub(r"[^A-Za-z0-9.+-]", "_", f"mesa-{piglit_v}-{mesa_v}")
+    profile = os.path.basename(args.profile).split(".")[0]
+    safe = re.sub(r"[^A-Za-z0-9.+-]", "_", f"mesa-{piglit_v}-{mesa_v}-{profile}")
     cache_path = os.path.join(args.cache, safe + ".json")
     cache = {}
     if os.path.exists(cache_path) and not args.fresh:
@@ -256,6 +257,9 @@ def main():
     ap.add_argument("--cache", default=os.path.expanduser("~/.cache/litgl/piglit"))
     ap.add_argument("--fresh", action="store_true", help="run Mesa again, ignoring the cache")
     ap.add_argument("--filter", help="only tests whose name matches this regular expression")
+    ap.add_argument("--whole-profile", action="store_true",
+                    help="every test of --profile instead of the selection (e.g. quick_gl.xml.gz)")
+    ap.add_argument("--sample", type=int, default=1, metavar="N", help="every N-th test only")
     ap.add_argument("--out", required=True, help="folder for results.json and report.html")
     a = ap.parse_args()
 
@@ -264,11 +268,16 @@ def main():
               f"(tools/dev setup installs debian-packages.txt)", file=sys.stderr)
         return 1
     profile = selection.load_profile(a.profile)
-    tests = selection.quick_selection(profile) if a.quick else selection.full_selection(profile)
+    if a.whole_profile:
+        tests = profile
+    else:
+        tests = selection.quick_selection(profile) if a.quick else selection.full_selection(profile)
     if a.filter:
         tests = [t for t in tests if re.search(a.filter, t.name)]
+    tests = tests[::max(a.sample, 1)]
     piglit_v, mesa_v = versions(a.bin)
-    print(f"{'quick' if a.quick else 'full'} selection: {len(tests)} tests; piglit {piglit_v}, Mesa {mesa_v}; "
+    mode = "whole profile" if a.whole_profile else "quick" if a.quick else "full"
+    print(f"{mode} selection ({os.path.basename(a.profile)}, every {a.sample}): {len(tests)} tests; piglit {piglit_v}, Mesa {mesa_v}; "
           f"{a.jobs} jobs, timeout {a.timeout:g} s", flush=True)
     started = time.time()
     env = base_env()
@@ -278,7 +287,7 @@ def main():
     regressions = compare(tests, mesa, litgl)
 
     os.makedirs(a.out, exist_ok=True)
-    meta = {"mode": "quick" if a.quick else "full", "piglit": piglit_v, "mesa": mesa_v, "timeout": a.timeout,
+    meta = {"mode": f"{mode} ({os.path.basename(a.profile)}, every {a.sample})", "piglit": piglit_v, "mesa": mesa_v, "timeout": a.timeout,
             "date": time.strftime("%Y-%m-%d %H:%M:%S UTC", time.gmtime())}
     with open(os.path.join(a.out, "results.json"), "w") as f:
         json.dump({"meta": meta, "mesa": mesa, "litgl": litgl,
