@@ -16,3 +16,6 @@ test('piglit-quick', python,
   timeout: 600,
   is_parallel: false,
 )
+
+# The selection's rules against piglit's profile (no piglit run).
+test('piglit-selection', python, args: [files('check_selection.py')], suite: 'piglit', timeout: 60)
