@@ -206,7 +206,7 @@ pre{{margin:0;white-space:pre-wrap}}</style>
 <p>{e(meta['mode'])} selection: {len(tests)} tests; piglit {e(meta['piglit'])}, Mesa {e(meta['mesa'])};
 timeout {meta['timeout']} s; {e(meta['date'])}</p>
 <p>Mesa: {e(json.dumps(counts(mesa)))}<br>litgl: {e(json.dumps(counts(litgl)))}</p>
-<h2>Passing on Mesa, not under litgl: {len(regressions)}</h2>
+<h2>Passing on Mesa, not under litgl (or not lit): {len({t.name for t, _, _ in regressions})} tests</h2>
 <table><tr><th>test</th><th>Mesa</th><th>litgl</th><th>command and first failure lines</th></tr>
 {''.join(rows)}</table>
 <h2>Lighting tests</h2><table><tr><th>test</th><th>litgl</th><th>lit vertices</th></tr>{lit_rows}</table>
@@ -301,7 +301,8 @@ def main():
         print(f"REGRESSION {t.name}: {why}")
         for line in first_failure_lines(litgl[t.name])[:4]:
             print("    " + line)
-    print(f"{len(tests)} tests, {mesa_pass} pass on Mesa, {len(regressions)} regressions under litgl "
+    failing = len({t.name for t, _, _ in regressions})
+    print(f"{len(tests)} tests, {mesa_pass} pass on Mesa, {failing} regress under litgl "
           f"({time.time() - started:.0f} s); report: {report}")
     return 1 if regressions else 0
 
