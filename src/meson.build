@@ -20,6 +20,7 @@ litgl_sources = files(
   'dlist/compsize.c',
   'dlist/dlist.c',
   'dlist/record_arrays.c',
+  'dlist/record_generic.c',
   'state/arrays.c',
   'state/attrib.c',
   'state/enable.c',

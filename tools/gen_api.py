@@ -181,6 +181,7 @@ COMPILE_REFUSED = {
     "glDrawElementsInstancedBaseVertexBaseInstance",
     "glDrawArraysIndirect", "glDrawElementsIndirect",
     "glMultiDrawArraysIndirect", "glMultiDrawElementsIndirect",
+    "glDispatchComputeIndirect",
 }
 
 # Compiled commands whose recorder is written by hand (src/dlist): array

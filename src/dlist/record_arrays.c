@@ -11,6 +11,7 @@
 
 #include "api.h"
 #include "forward.h"
+#include "record_generic.h"
 #include "vertex_internal.h"
 
 /* The backend's restart index for indices of `type` when primitive restart
@@ -40,12 +41,13 @@ static bool restart_index(lgl_context *c, GLenum type, GLuint *index)
     return on;
 }
 
-static void record_element(lgl_context *c, GLint i)
+static void record_element(lgl_context *c, const lgl_generic_set *g, GLint i)
 {
     const lgl_state *s = &c->st;
     float v[4];
     if (i < 0)
         return;
+    lgl_generic_record(c, g, i, false);
     if (s->normal_array.enabled && lgl_fetch_source_element(c, &s->normal_array, i, 3, true, v))
         lgl_dl_rec_Normal3f(c, v[0], v[1], v[2]);
     if (s->color_array.enabled && lgl_fetch_source_element(c, &s->color_array, i, 4, true, v))
@@ -60,7 +62,9 @@ static void record_element(lgl_context *c, GLint i)
         if (s->texcoord_array[u].enabled && lgl_fetch_source_element(c, &s->texcoord_array[u], i, 4, false, v))
             lgl_dl_rec_MultiTexCoord4f(c, GL_TEXTURE0 + (GLenum)u, v[0], v[1], v[2], v[3]);
     }
-    if (s->vertex_array.enabled && lgl_fetch_source_element(c, &s->vertex_array, i, 4, false, v))
+    if (lgl_generic_has_zero(g))
+        lgl_generic_record(c, g, i, true);
+    else if (s->vertex_array.enabled && lgl_fetch_source_element(c, &s->vertex_array, i, 4, false, v))
         lgl_dl_rec_Vertex4f(c, v[0], v[1], v[2], v[3]);
 }
 
@@ -69,8 +73,12 @@ void lgl_dl_rec_ArrayElement(lgl_context *c, GLint i)
     GLuint restart;
     if (i >= 0 && restart_index(c, GL_UNSIGNED_INT, &restart) && (GLuint)i == restart)
         lgl_dl_rec_PrimitiveRestartNV(c);
-    else
-        record_element(c, i);
+    else {
+        lgl_generic_set g;
+        lgl_generic_begin(c, &g);
+        record_element(c, &g, i);
+        lgl_generic_end(&g);
+    }
 }
 
 void lgl_dl_rec_DrawArrays(lgl_context *c, GLenum mode, GLint first, GLsizei count)
@@ -79,12 +87,15 @@ void lgl_dl_rec_DrawArrays(lgl_context *c, GLenum mode, GLint first, GLsizei cou
         lgl_dl_rec_error(c, GL_INVALID_VALUE); /* raised when the list runs */
         return;
     }
+    lgl_generic_set g;
+    lgl_generic_begin(c, &g);
     lgl_dl_rec_draw_mark(c, true);
     lgl_dl_rec_Begin(c, mode);
     for (GLsizei k = 0; k < count; k++)
-        record_element(c, first + k);
+        record_element(c, &g, first + k);
     lgl_dl_rec_End(c);
     lgl_dl_rec_draw_mark(c, false);
+    lgl_generic_end(&g);
 }
 
 static void record_elements(lgl_context *c, GLenum mode, GLsizei count, GLenum type, const void *indices,
@@ -103,6 +114,8 @@ static void record_elements(lgl_context *c, GLenum mode, GLsizei count, GLenum t
     const void *idx = lgl_index_source(c, type, (size_t)count, indices);
     GLuint restart = 0;
     bool restarting = restart_index(c, type, &restart);
+    lgl_generic_set g;
+    lgl_generic_begin(c, &g);
     lgl_dl_rec_draw_mark(c, true);
     lgl_dl_rec_Begin(c, mode);
     for (GLsizei k = 0; idx && k < count; k++) {
@@ -110,10 +123,11 @@ static void record_elements(lgl_context *c, GLenum mode, GLsizei count, GLenum t
         if (restarting && i == restart)
             lgl_dl_rec_PrimitiveRestartNV(c);
         else
-            record_element(c, (GLint)(i + (GLuint)basevertex));
+            record_element(c, &g, (GLint)(i + (GLuint)basevertex));
     }
     lgl_dl_rec_End(c);
     lgl_dl_rec_draw_mark(c, false);
+    lgl_generic_end(&g);
     lgl_buffers_read_end(c);
 }
 

@@ -18,7 +18,8 @@ test('gen_api', python,
     '--handled', files('../../src/api/handled.txt'),
   ] + (is_variable('cc') ? ['--cc=' + ' '.join(cc.cmd_array())] : []),
   suite: 'unit',
-  timeout: 120,
+  # The output for GL 4.6 and the backend's extensions is compiled twice.
+  timeout: 600,
 )
 
 # The library: every GL 1.0-1.5 command, every listed extension command and

@@ -203,6 +203,50 @@ class Generated(unittest.TestCase):
                      "glBufferData", "glClientActiveTextureARB"]:
             self.assertNotIn("dl.compiling", self.defs[name], name)
 
+    def test_later_versions_and_backend_extensions_exported(self):
+        # Every command of GL 2.0-4.6 and of every extension in
+        # backend_extensions.txt that gl.xml gives to GL has a member.
+        members = set(table_members(self.files["gl_table.h"]))
+        exts = self.gen.read_backend_extensions(os.path.join(
+            os.path.dirname(ARGS.handled), self.gen.BACKEND_EXTENSIONS_FILE))
+        self.assertIn("GL_NV_conditional_render", exts)
+        names = set()
+        for f in self.gen.LATER_FEATURES:
+            names |= set(self.gen.required_commands(
+                self.gen.find_block(self.root, "feature", f)))
+        for _, block in self.gen.gl_extension_blocks(self.root, exts):
+            names |= set(self.gen.required_commands(block))
+        self.assertGreater(len(names), 1000)
+        for name in names:
+            self.assertIn(name[2:], members)
+
+    def test_later_commands_compiled_as_mesa_compiles_them(self):
+        # Mesa 22.3's lists hold these (piglit's dlist tests) ...
+        for name in ["glUniform1ui", "glUniform2uiv", "glUniform1d",
+                     "glUniformMatrix2dv", "glUniformBlockBinding",
+                     "glBeginConditionalRenderNV", "glEndConditionalRender",
+                     "glPolygonOffsetClampEXT", "glPrimitiveRestartNV",
+                     "glUniform1fARB", "glVertexAttrib4fv", "glBlendFunci"]:
+            self.assertIn("lgl_dl_rec_", self.defs[name], name)
+        self.assertIn("lgl_dl_rec_DrawElementsBaseVertex(",
+                      self.defs["glDrawElementsBaseVertex"])
+        # ... and run these at once, as GL says or as Mesa does.
+        for name in ["glCopyBufferSubData", "glMapBufferRange", "glGenBuffers",
+                     "glGenProgramsARB", "glCreateShader", "glBindVertexArray",
+                     "glVertexAttribPointer", "glEnableVertexAttribArray",
+                     "glBindBufferBase", "glBufferStorage", "glGetStringi",
+                     "glMultiModeDrawArraysIBM", "glPrimitiveRestartIndexNV"]:
+            self.assertNotIn("dl.compiling", self.defs[name], name)
+
+    def test_draws_lists_refuse(self):
+        for name in ["glDrawArraysInstanced", "glDrawArraysInstancedARB",
+                     "glDrawElementsInstancedBaseVertex", "glDrawElementsIndirect",
+                     "glDispatchComputeIndirect"]:
+            body = self.defs[name]
+            self.assertIn("dl.compiling", body, name)
+            self.assertIn("GL_INVALID_OPERATION", body, name)
+            self.assertNotIn("lgl_dl_rec_", body, name)
+
     def test_begin_end_rule(self):
         self.assertIn("GL_INVALID_OPERATION", self.execs["BindTexture"])
         for name in ["SecondaryColor3f", "MultiTexCoord2f", "FogCoordf",

@@ -262,6 +262,57 @@ static void s_current_after_arrays(dc_result *r)
     dc_error(r, "error");
 }
 
+/* piglit ext_polygon_offset_clamp-dlist draws from generic attribute 0 in
+ * a buffer object: a list of glDrawArrays records the generic arrays too
+ * (attribute 1 from client memory here). */
+static GLuint generic_program(void)
+{
+    static const char *vs = "#version 120\nattribute vec4 pos; attribute vec4 col; varying vec4 c;\n"
+                            "void main() { gl_Position = pos; c = col; }\n";
+    static const char *fs = "#version 120\nvarying vec4 c;\nvoid main() { gl_FragColor = c; }\n";
+    GLuint p = glCreateProgram();
+    const char *src[2] = {vs, fs};
+    GLenum kind[2] = {GL_VERTEX_SHADER, GL_FRAGMENT_SHADER};
+    for (int k = 0; k < 2; k++) {
+        GLuint sh = glCreateShader(kind[k]);
+        glShaderSource(sh, 1, &src[k], NULL);
+        glCompileShader(sh);
+        glAttachShader(p, sh);
+    }
+    glBindAttribLocation(p, 0, "pos");
+    glBindAttribLocation(p, 1, "col");
+    glLinkProgram(p);
+    return p;
+}
+
+static void s_generic_attributes(dc_result *r)
+{
+    static const GLfloat pos[4][4] = {{-1, -1, 0, 1}, {1, -1, 0, 1}, {-1, 1, 0, 1}, {1, 1, 0, 1}};
+    static const GLubyte col[4][4] = {{255, 0, 0, 255}, {0, 255, 0, 255}, {0, 0, 255, 255}, {255, 255, 255, 255}};
+    GLuint p = generic_program(), bo;
+    glUseProgram(p);
+    glGenBuffers(1, &bo);
+    glBindBuffer(GL_ARRAY_BUFFER, bo);
+    glBufferData(GL_ARRAY_BUFFER, sizeof pos, pos, GL_STATIC_DRAW);
+    glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, 0, NULL);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glVertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, 0, col);
+    glEnableVertexAttribArray(0);
+    glEnableVertexAttribArray(1);
+    glNewList(1, GL_COMPILE);
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    glEndList();
+    glDisableVertexAttribArray(0);
+    glDisableVertexAttribArray(1);
+    dc_error(r, "compile error");
+    glClear(GL_COLOR_BUFFER_BIT);
+    glCallList(1);
+    dc_image(r, "generic attributes");
+    dc_error(r, "call error");
+    glUseProgram(0);
+    glDeleteBuffers(1, &bo);
+}
+
 int main(int argc, char **argv)
 {
     dc_only = argc > 1 ? argv[1] : NULL;
@@ -271,5 +322,6 @@ int main(int argc, char **argv)
     bad += dc_compare("base vertex", s_base_vertex);
     bad += dc_compare("lit quads", s_lit_quads);
     bad += dc_compare("current attributes after a list of arrays", s_current_after_arrays);
+    bad += dc_compare("generic attribute arrays", s_generic_attributes);
     return bad ? 1 : 0;
 }
