@@ -62,7 +62,7 @@ typedef struct app {
     /* since the last title update */
     long recent_frames;
     double recent_draw, recent_start;
-    long long recent_lit, recent_submitted;
+    long long recent_lit, recent_submitted, recent_refined;
 } app;
 
 /* ---- command line ----------------------------------------------------- */
@@ -239,6 +239,13 @@ static int save_numbered_screenshot(app *a, int w, int h)
     return save_screenshot(path, w, h);
 }
 
+static long long refined_vertices(void)
+{
+    long long n = 0;
+    litglGetInteger64v(LITGL_REFINED_VERTICES, &n);
+    return n;
+}
+
 static long long lit_vertices(void)
 {
     long long n = 0;
@@ -264,18 +271,19 @@ static void update_title(app *a, double now)
     if (!a->recent_frames)
         return;
     double frames = (double)a->recent_frames;
-    char state[256], submitted[16], lit[16], title[512];
+    char state[320], submitted[16], lit[16], refined[16], title[640];
     demo_describe(&a->st, state, sizeof state);
     count_text(submitted, sizeof submitted, (double)a->recent_submitted / frames);
     count_text(lit, sizeof lit, (double)a->recent_lit / frames);
+    count_text(refined, sizeof refined, (double)a->recent_refined / frames);
     snprintf(title, sizeof title,
-             "litgl-demo: %s | draw %.2f ms, frame %.2f ms | %s vertices, %s lit by litgl",
+             "litgl-demo: %s | draw %.2f ms, frame %.2f ms | %s vertices, %s lit by litgl, %s refined",
              state, 1e3 * a->recent_draw / frames, 1e3 * (now - a->recent_start) / frames,
-             submitted, lit);
+             submitted, lit, refined);
     glfwSetWindowTitle(a->window, title);
     a->recent_frames = 0;
     a->recent_draw = 0.0;
-    a->recent_lit = a->recent_submitted = 0;
+    a->recent_lit = a->recent_submitted = a->recent_refined = 0;
     a->recent_start = now;
 }
 
@@ -358,12 +366,12 @@ static int before_frame(app *a, double dt)
 /* Draw one frame, count it, and save it if asked.  -1 on a failure. */
 static int draw_frame(app *a, long frame, bool last, int w, int h)
 {
-    long long lit0 = lit_vertices();
+    long long lit0 = lit_vertices(), refined0 = refined_vertices();
     double t0 = glfwGetTime();
     long long submitted = demo_view_render(&a->view, &a->scene, &a->st, w, h);
     glFinish();
     double draw = glfwGetTime() - t0;
-    long long lit = lit_vertices() - lit0;
+    long long lit = lit_vertices() - lit0, refined = refined_vertices() - refined0;
     GLenum e = glGetError();
     if (e != GL_NO_ERROR) {
         a->gl_errors++;
@@ -383,6 +391,7 @@ static int draw_frame(app *a, long frame, bool last, int w, int h)
     a->recent_draw += draw;
     a->recent_submitted += submitted;
     a->recent_lit += lit;
+    a->recent_refined += refined;
 
     int rc = 0;
     if (a->st.screenshot) {

@@ -27,6 +27,10 @@ extern "C" {
                                         a draw, as a multiple of the draw's own;
                                         default 64 */
 
+#define LITGL_SHOW_REFINEMENT 0x1F9007 /* GL_TRUE: adaptive shading also draws the
+                                         refined triangles' edges in white (a
+                                         debugging view, litgl-demo's w key) */
+
 #define LITGL_FAST 0x1F9010
 #define LITGL_FLOAT 0x1F9011
 #define LITGL_DOUBLE 0x1F9012

@@ -37,6 +37,9 @@ GLAPI void APIENTRY litglParameteri(GLenum pname, GLint value)
     case LITGL_REFINE_BUDGET:
         litglParameterf(pname, (GLfloat)value);
         return;
+    case LITGL_SHOW_REFINEMENT:
+        c->show_refinement = value != 0;
+        return;
     default:
         lgl_state_error(&c->st, GL_INVALID_ENUM);
     }
@@ -56,6 +59,9 @@ GLAPI void APIENTRY litglGetIntegerv(GLenum pname, GLint *value)
         return;
     case LITGL_SHADING:
         *value = c->adaptive ? LITGL_ADAPTIVE : LITGL_VERTEX;
+        return;
+    case LITGL_SHOW_REFINEMENT:
+        *value = c->show_refinement ? GL_TRUE : GL_FALSE;
         return;
     case LITGL_TOLERANCE:
         *value = (GLint)lroundf(c->tolerance);

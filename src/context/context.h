@@ -53,7 +53,7 @@ typedef struct lgl_context {
     uint64_t plan_serial; /* st.lighting_serial the plan was built from */
     /* Adaptive shading (LITGL_SHADING, LITGL_TOLERANCE, LITGL_REFINE_BUDGET)
      * and its scratch (src/vertex/refine_draw.c). */
-    bool adaptive;
+    bool adaptive, show_refinement;
     float tolerance, refine_budget;
     lgl_refine_scratch refine;
     struct lgl_context *next;

@@ -54,6 +54,7 @@ void lgl_refine_scratch_free(lgl_refine_scratch *r)
     lgl_refine_mesh_free(&r->mesh);
     lgl_refine_work_free(r->work);
     free(r->tris);
+    free(r->white);
     memset(r, 0, sizeof *r);
 }
 
@@ -187,6 +188,18 @@ static void copy_lit(lgl_refine_mesh *m, const lgl_emit_call *e, size_t first, s
     }
 }
 
+static bool refine_grow_floats(float **p, size_t *cap, size_t n)
+{
+    if (n <= *cap)
+        return true;
+    float *q = realloc(*p, n * sizeof *q);
+    if (!q)
+        return false;
+    *p = q;
+    *cap = n;
+    return true;
+}
+
 static bool refine_grow_tris(lgl_refine_scratch *r, size_t n)
 {
     if (n <= r->tri_cap)
@@ -310,6 +323,39 @@ static void emit_over_original_depth(lgl_context *c, const lgl_refine_mesh *m, c
     gl->DepthMask(GL_TRUE);
 }
 
+/* LITGL_SHOW_REFINEMENT: the pieces' edges in white over the shaded
+ * pieces, pulled towards the eye so that they win over their own fill
+ * (and still lose to nearer surfaces). */
+static void emit_wireframe(lgl_context *c, lgl_refine_mesh *m, const lgl_immediate *im)
+{
+    lgl_refine_scratch *r = &c->refine;
+    if (!refine_grow_floats(&r->white, &r->white_cap, 4 * m->nverts))
+        return;
+    for (size_t i = 0; i < 4 * m->nverts; i++)
+        r->white[i] = 1.0f;
+    lgl_emit_call e = mesh_call(m, &m->pieces, im, m->nverts - 1);
+    e.front = e.back = r->white;
+    e.front_sec = e.front_sec ? r->white : NULL;
+    e.back_sec = e.back_sec ? r->white : NULL;
+    const lgl_gl_table *gl = &c->gl;
+    GLint func = GL_LESS;
+    GLfloat factor = 0, units = 0;
+    gl->GetIntegerv(GL_DEPTH_FUNC, &func);
+    gl->GetFloatv(GL_POLYGON_OFFSET_FACTOR, &factor);
+    gl->GetFloatv(GL_POLYGON_OFFSET_UNITS, &units);
+    bool offset_line = gl->IsEnabled(GL_POLYGON_OFFSET_LINE);
+    gl->PolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    gl->DepthFunc(GL_LEQUAL);
+    gl->Enable(GL_POLYGON_OFFSET_LINE);
+    gl->PolygonOffset(-1, -16);
+    lgl_emit_lit(c, &e);
+    gl->PolygonOffset(factor, units);
+    if (!offset_line)
+        gl->Disable(GL_POLYGON_OFFSET_LINE);
+    gl->DepthFunc((GLenum)func);
+    gl->PolygonMode(GL_FRONT_AND_BACK, GL_FILL); /* refinement runs in GL_FILL only */
+}
+
 /* Refine e and emit the result; false, with nothing emitted, when it
  * cannot be done (unreadable source, out of memory) or added nothing. */
 static bool emit_refined(lgl_context *c, const lgl_emit_call *e)
@@ -360,6 +406,8 @@ static bool emit_refined(lgl_context *c, const lgl_emit_call *e)
         emit_list(c, m, &m->kept, &im);
         emit_list(c, m, &m->pieces, &im);
     }
+    if (c->show_refinement)
+        emit_wireframe(c, m, &im);
     return true;
 }
 

@@ -95,6 +95,8 @@ typedef struct lgl_refine_scratch {
     lgl_refine_work *work;
     unsigned *tris;
     size_t tri_cap;
+    float *white; /* LITGL_SHOW_REFINEMENT's colours */
+    size_t white_cap;
 } lgl_refine_scratch;
 void lgl_refine_scratch_free(lgl_refine_scratch *r);
 /* The controls' defaults, then LITGL_SHADING, LITGL_TOLERANCE and

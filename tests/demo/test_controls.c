@@ -55,6 +55,25 @@ static void test_defaults(void)
 }
 
 /* Each toggle flips its own field and nothing else, and flips it back. */
+/* Adaptive shading's tolerance: 2 to start, halved by 9 and doubled by 0
+ * within [1/8, 32]. */
+static void test_tolerance(void)
+{
+    demo_state st;
+    demo_state_init(&st, TC_SCENE_SPHERE, DEMO_FLOAT);
+    CHECK(st.tolerance == 2.0 && !st.adaptive && !st.wireframe);
+    press(&st, "9");
+    CHECK(st.tolerance == 1.0);
+    press(&st, "99999");
+    CHECK(st.tolerance == DEMO_TOLERANCE_MIN);
+    press(&st, "0000000000");
+    CHECK(st.tolerance == DEMO_TOLERANCE_MAX);
+    char line[512];
+    press(&st, "f");
+    demo_describe(&st, line, sizeof line);
+    CHECK(strstr(line, "adaptive tol 32") != NULL);
+}
+
 static void test_toggles(void)
 {
     static const struct {
@@ -73,6 +92,8 @@ static void test_toggles(void)
         {'t', offsetof(demo_state, texture)},
         {'u', offsetof(demo_state, cut)},
         {'o', offsetof(demo_state, spinning)},
+        {'f', offsetof(demo_state, adaptive)},
+        {'w', offsetof(demo_state, wireframe)},
     };
     for (size_t i = 0; i < sizeof toggles / sizeof toggles[0]; i++) {
         demo_state st, before;
@@ -297,6 +318,7 @@ int main(void)
 {
     test_defaults();
     test_toggles();
+    test_tolerance();
     test_modes();
     test_shininess();
     test_tess();

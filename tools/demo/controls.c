@@ -17,6 +17,7 @@ void demo_state_init(demo_state *st, tc_scene_kind scene, demo_mode mode)
         .specular = true,
         /* The sphere scene is drawn with a local viewer (scene.c). */
         .local_viewer = scene == TC_SCENE_SPHERE,
+        .tolerance = 2.0,
     };
 }
 
@@ -152,6 +153,17 @@ static void reset(demo_state *st)
     st->reload = st->tess != tess;
 }
 
+static void toggle_adaptive(demo_state *st) { st->adaptive = !st->adaptive; }
+static void toggle_wireframe(demo_state *st) { st->wireframe = !st->wireframe; }
+static void tolerance_finer(demo_state *st)
+{
+    st->tolerance = st->tolerance / 2 < DEMO_TOLERANCE_MIN ? DEMO_TOLERANCE_MIN : st->tolerance / 2;
+}
+static void tolerance_coarser(demo_state *st)
+{
+    st->tolerance = st->tolerance * 2 > DEMO_TOLERANCE_MAX ? DEMO_TOLERANCE_MAX : st->tolerance * 2;
+}
+
 static void screenshot(demo_state *st) { st->screenshot = true; }
 static void quit(demo_state *st) { st->quit = true; }
 static void nothing(demo_state *st) { (void)st; }
@@ -178,6 +190,10 @@ static const key_entry key_table[] = {
     {"x", "separate specular colour on/off (visible over the texture, t)", toggle_separate},
     {"t", "checker texture on/off (GL_MODULATE)", toggle_texture},
     {"u", "cut the front half away on/off (shows the back faces, for b)", toggle_cut},
+    {"f", "adaptive shading on/off (litgl refines triangles, crack-free, to the tolerance)", toggle_adaptive},
+    {"9", "adaptive tolerance finer (/ 2, at least 1/8 level)", tolerance_finer},
+    {"0", "adaptive tolerance coarser (x 2, at most 32 levels)", tolerance_coarser},
+    {"w", "refined wireframe on/off (the refined triangles' edges, in white)", toggle_wireframe},
     {"+=", "shininess up (x sqrt 2, at most 128)", shininess_up},
     {"-_", "shininess down (/ sqrt 2)", shininess_down},
     {"]", "tessellation up (teapots, sphere; also the Up arrow)", tess_up},
@@ -287,16 +303,20 @@ static const char *flag(bool on) { return on ? "+" : "-"; }
 
 void demo_describe(const demo_state *st, char *buf, size_t len)
 {
-    char tess[24] = "";
+    char tess[24] = "", shading[48];
+    if (st->adaptive)
+        snprintf(shading, sizeof shading, "adaptive tol %g%s", st->tolerance, st->wireframe ? " +wire" : "");
+    else
+        snprintf(shading, sizeof shading, "vertex shading");
     if (st->scene != TC_SCENE_BUNNY)
         snprintf(tess, sizeof tess, " tess %d", st->tess);
     snprintf(buf, len,
              "%s%s | %s | %samb %sdiff %sspec %semis %satt %sspot | %s2side %slocal "
-             "%ssep %stex %scut | shin x%.2g | light %.0f deg%s",
+             "%ssep %stex %scut | shin x%.2g | light %.0f deg%s | %s",
              tc_scene_kind_name(st->scene), tess, demo_mode_name(st->mode),
              flag(st->ambient), flag(st->diffuse), flag(st->specular), flag(st->emission),
              flag(st->attenuation), flag(st->spot), flag(st->two_side),
              flag(st->local_viewer), flag(st->separate_specular), flag(st->texture),
              flag(st->cut), demo_shininess_scale(st), st->orbit,
-             st->spinning ? " (orbiting)" : "");
+             st->spinning ? " (orbiting)" : "", shading);
 }

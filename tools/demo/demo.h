@@ -31,6 +31,10 @@ typedef enum demo_mode {
 #define DEMO_SHININESS_STEP_MIN (-8)
 #define DEMO_SHININESS_STEP_MAX 8
 
+/* Adaptive shading's tolerance range in the demo, levels. */
+#define DEMO_TOLERANCE_MIN 0.125
+#define DEMO_TOLERANCE_MAX 32.0
+
 /* Degrees the light moves per orbit key, and per second while spinning. */
 #define DEMO_ORBIT_STEP 15.0
 #define DEMO_SPIN_RATE 60.0
@@ -53,6 +57,13 @@ typedef struct demo_state {
     bool texture;           /* a checker texture (GL_MODULATE), where
                                separate specular shows what it is for */
     bool cut;               /* clip the front half away: shows the back faces */
+
+    /* Adaptive shading (LITGL_SHADING): on, its tolerance in 8-bit levels
+     * (halved and doubled by keys), and the refined triangles' edges drawn
+     * over them (LITGL_SHOW_REFINEMENT). */
+    bool adaptive;
+    double tolerance;
+    bool wireframe;
 
     int shininess_step;
     double orbit; /* degrees light 0 has turned about the scene's vertical axis */

@@ -276,6 +276,9 @@ long long demo_view_render(const demo_view *v, const tc_scene *s, const demo_sta
     texture_state(v, s, st->texture);
     cut_state(r, st->cut);
     tc_scene_projection(s->kind, width, height);
+    litglParameteri(LITGL_SHADING, st->adaptive ? LITGL_ADAPTIVE : LITGL_VERTEX);
+    litglParameterf(LITGL_TOLERANCE, (GLfloat)st->tolerance);
+    litglParameteri(LITGL_SHOW_REFINEMENT, st->wireframe ? GL_TRUE : GL_FALSE);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     /* demo_state is read only; the hook's user pointer is not const. */
     return tc_scene_draw(s, front_material, (void *)st);
