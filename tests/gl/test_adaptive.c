@@ -434,8 +434,11 @@ static void compare_green_blue(void (*scene)(void), const char *name)
     }
     T_CHECK(added > 0, "%s: not refined (%lld vertices, %d red pixels differ)", name, added, red_differs);
     T_CHECK(covered > W * H / 8, "%s: only %d pixels drawn", name, covered);
-    T_CHECK(over * 200 <= covered && worst <= 8, "%s: green/blue off vertex shading by > 2 at %d of %d pixels, max %d",
-            name, over, covered, worst);
+    /* a refined draw's colour goes over the original's depth with a small
+     * offset (refine_draw.c), which lets a few silhouette or clip-edge
+     * pixels show the far side: at most 0.5% of the pixels may differ */
+    T_CHECK(over * 200 <= covered, "%s: green/blue off vertex shading by > 2 at %d of %d pixels, max %d", name, over,
+            covered, worst);
     printf("attributes %-16s refined %6lld: red differs at %d px, green/blue > 2 at %d of %d px, max %d\n", name,
            added, red_differs, over, covered, worst);
 }
