@@ -6,3 +6,6 @@ foreach scene : [['sphere', '4'], ['sphere', '8']]
     args: [files('check_oracle.py'), litgl_conform, litgl_oracle, meson.current_build_dir(), scene[0], scene[1]],
     suite: 'refine', timeout: 300)
 endforeach
+
+test_refine_core = executable('test_refine_core', 'test_refine_core.c', dependencies: [refine_dep, light_dep, m_dep])
+test('refine-core', test_refine_core, suite: ['unit', 'refine'], timeout: 60)
