@@ -12,7 +12,11 @@
 
 lgl_stats lgl_statistics;
 
-static _Thread_local lgl_context *tls_current;
+/* initial-exec: every GL call reads it, and the general-dynamic model
+ * costs a __tls_get_addr call each time (Mesa's own dispatch pointer is
+ * initial-exec for the same reason; glibc keeps static TLS room for
+ * libraries loaded later). */
+static _Thread_local lgl_context *tls_current __attribute__((tls_model("initial-exec")));
 /* Guards the lists below and every context's winsys bookkeeping (binds,
  * doomed, ready).  Binding takes it, so a context handed from
  * one thread to another is seen whole by the second. */

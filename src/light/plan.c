@@ -245,11 +245,14 @@ static int light_variant(unsigned bits)
  * coefficient must stay far below BIG. */
 #define FAST_COLOUR_BOUND 4.0
 
+/* fmax(m, |v[i]|) over v, written as a comparison (fmax is a libm call
+ * here): m is never NaN, and a NaN |v[i]| compares false and is skipped,
+ * as fmax skips it. */
 static double max_abs(const double *v, int n)
 {
     double m = 0.0;
     for (int i = 0; i < n; i++)
-        m = fmax(m, fabs(v[i]));
+        m = fabs(v[i]) > m ? fabs(v[i]) : m;
     return m;
 }
 
@@ -455,8 +458,13 @@ static bool update_materials(lgl_plan *plan, const lgl_env *env)
     p->fast_path = plan_fast_path(p);
     for (int face = 0; face < 2; face++)
         round_face(&p->f.face[face], &d->face[face]);
-    for (int k = 0; k < p->light_count; k++)
-        round_light(&p->f.light[k], &d->light[k]);
+    for (int k = 0; k < p->light_count; k++) {
+        /* of a light, only its bits, variant and products read the material */
+        struct lgl_plan_light_f *f = &p->f.light[k];
+        f->bits = d->light[k].bits;
+        f->variant = d->light[k].variant;
+        to_float_n(&f->product[0][0][0], &d->light[k].product[0][0][0], 18);
+    }
     memcpy(plan->env.material, env->material, sizeof plan->env.material);
     return true;
 }

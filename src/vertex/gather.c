@@ -1,6 +1,9 @@
 /* Reading vertex attributes of any GL type into float structure of arrays. */
 #include <stdint.h>
 #include <string.h>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 #include "vertex.h"
 #include "vertex_internal.h"
@@ -64,6 +67,56 @@ static float read_component(const unsigned char *p, GLenum type, bool normalized
     }
 }
 
+#ifdef __SSE2__
+/* Float arrays of 3 or 4 components into structure of arrays, four
+ * vertices at a time: the common case of every lit draw (positions,
+ * normals, colours).  A copy, so the values are the scalar loop's bit for
+ * bit.  Packed three-component arrays (12-byte stride) load four vertices
+ * as three vectors and deinterleave with shuffles; any stride of at least
+ * 16 bytes loads each vertex as one vector (the fourth float read is still
+ * inside the vertex's stride, except for the last vertex of the array,
+ * left to the scalar loop).  Returns how many vertices it did. */
+static size_t gather_float_sse(const unsigned char *base, size_t stride, size_t count, int have,
+                               float *const dst[])
+{
+    size_t i = 0;
+    if (have == 3 && stride == 12) {
+        for (; i + 4 <= count; i += 4) {
+            const float *p = (const float *)(const void *)(base + i * 12);
+            __m128 a = _mm_loadu_ps(p), b = _mm_loadu_ps(p + 4), c = _mm_loadu_ps(p + 8);
+            /* a = x0 y0 z0 x1, b = y1 z1 x2 y2, c = z2 x3 y3 z3 */
+            __m128 u = _mm_shuffle_ps(b, c, _MM_SHUFFLE(1, 1, 2, 2));
+            __m128 x = _mm_shuffle_ps(a, u, _MM_SHUFFLE(2, 0, 3, 0));
+            __m128 v = _mm_shuffle_ps(a, b, _MM_SHUFFLE(0, 0, 1, 1));
+            __m128 w = _mm_shuffle_ps(b, c, _MM_SHUFFLE(2, 2, 3, 3));
+            __m128 y = _mm_shuffle_ps(v, w, _MM_SHUFFLE(2, 0, 2, 0));
+            __m128 q = _mm_shuffle_ps(a, b, _MM_SHUFFLE(1, 1, 2, 2));
+            __m128 r = _mm_shuffle_ps(c, c, _MM_SHUFFLE(3, 3, 0, 0));
+            __m128 z = _mm_shuffle_ps(q, r, _MM_SHUFFLE(2, 0, 2, 0));
+            _mm_storeu_ps(dst[0] + i, x);
+            _mm_storeu_ps(dst[1] + i, y);
+            _mm_storeu_ps(dst[2] + i, z);
+        }
+        return i;
+    }
+    if ((have != 3 && have != 4) || stride < 16 || count == 0)
+        return 0;
+    for (; i + 4 <= count - 1; i += 4) {
+        __m128 r0 = _mm_loadu_ps((const float *)(const void *)(base + i * stride));
+        __m128 r1 = _mm_loadu_ps((const float *)(const void *)(base + (i + 1) * stride));
+        __m128 r2 = _mm_loadu_ps((const float *)(const void *)(base + (i + 2) * stride));
+        __m128 r3 = _mm_loadu_ps((const float *)(const void *)(base + (i + 3) * stride));
+        _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
+        _mm_storeu_ps(dst[0] + i, r0);
+        _mm_storeu_ps(dst[1] + i, r1);
+        _mm_storeu_ps(dst[2] + i, r2);
+        if (have == 4)
+            _mm_storeu_ps(dst[3] + i, r3);
+    }
+    return i;
+}
+#endif
+
 void lgl_gather(const lgl_client_array *a, size_t first, size_t count, int ncomp, const float defaults[4],
                 bool normalized, float *const dst[])
 {
@@ -72,7 +125,13 @@ void lgl_gather(const lgl_client_array *a, size_t first, size_t count, int ncomp
     int have = a->size < ncomp ? a->size : ncomp;
     const unsigned char *base = (const unsigned char *)a->ptr + first * stride;
     if (a->type == GL_FLOAT && tsize) {
-        for (size_t i = 0; i < count; i++) {
+        size_t i = 0;
+#ifdef __SSE2__
+        /* the last vertex of the whole array may end after 4 * size bytes */
+        if (have == a->size || stride >= 16)
+            i = gather_float_sse(base, stride, count, have, dst);
+#endif
+        for (; i < count; i++) {
             const unsigned char *e = base + i * stride;
             for (int k = 0; k < have; k++)
                 memcpy(&dst[k][i], e + 4 * (size_t)k, 4);

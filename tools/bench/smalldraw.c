@@ -174,7 +174,7 @@ static int small_ctx_make(small_ctx *c, const small_mesh *m, int mode, int w, in
     return glGetError() == GL_NO_ERROR ? 0 : -1;
 }
 
-static double small_frame(small_ctx *c, const small_mesh *m, int objects, int path, int mode, int w, int h)
+__attribute__((noinline)) static double small_frame(small_ctx *c, const small_mesh *m, int objects, int path, int mode, int w, int h)
 {
     OSMesaMakeCurrent(c->ctx, c->pixels, GL_UNSIGNED_BYTE, w, h);
     double t0 = bench_cpu();
@@ -220,18 +220,24 @@ int bench_small(const bench_options *o, bench_small_results *r)
     double *t = malloc((size_t)o->reps * SMALL_MODE_COUNT * sizeof *t);
     if (!t)
         return -1;
-    /* For profiles: LITGL_BENCH_SMALL_ONLY=k times mode k alone (0 litgl,
-     * 1 Mesa lit, 2 Mesa unlit; the others read 0). */
-    const char *only_env = getenv("LITGL_BENCH_SMALL_ONLY");
-    int only = only_env ? atoi(only_env) : -1;
+    /* For profiles: LITGL_BENCH_SMALL_ONLY=k draws mode k alone (0 litgl,
+     * 1 Mesa lit, 2 Mesa unlit; the others read 0), and
+     * LITGL_BENCH_SMALL_PATH=p path p alone (0 arrays, 1 immediate, 2 list). */
+    const char *only_env = getenv("LITGL_BENCH_SMALL_ONLY"), *path_env = getenv("LITGL_BENCH_SMALL_PATH");
+    int only = only_env ? atoi(only_env) : -1, only_path = path_env ? atoi(path_env) : -1;
     for (int p = 0; p < SMALL_PATH_COUNT; p++) {
+        if (only_path >= 0 && p != only_path)
+            continue;
         for (int k = 0; k < SMALL_MODE_COUNT; k++)
-            small_frame(&ctx[k], &m, objects, p, k, w, h); /* warm-up */
+            if (only < 0 || only == k)
+                small_frame(&ctx[k], &m, objects, p, k, w, h); /* warm-up */
         for (int rep = 0; rep < o->reps; rep++)
             for (int k = 0; k < SMALL_MODE_COUNT; k++)
                 t[k * o->reps + rep] = only < 0 || only == k ? small_frame(&ctx[k], &m, objects, p, k, w, h) : 0;
         for (int k = 0; k < SMALL_MODE_COUNT; k++)
             r->ms[p][k] = bench_median(t + k * o->reps, o->reps);
+        if (only >= 0)
+            continue;
         small_frame(&ctx[SMALL_LITGL], &m, objects, p, SMALL_LITGL, w, h);
         small_frame(&ctx[SMALL_MESA_LIT], &m, objects, p, SMALL_MESA_LIT, w, h);
         small_compare(&ctx[SMALL_LITGL], &ctx[SMALL_MESA_LIT], w, h, &r->differing_bytes[p], &r->max_difference[p]);
