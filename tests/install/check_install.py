@@ -155,12 +155,14 @@ def t_glxgears(a):
           f"the staged litgl lit glxgears every frame ({st})")
 
 
-def compare(s, name, argv, seconds, every):
-    """The staged litgl-compare on argv, starting its own Xvfb; returns its
-    report's rows."""
+def compare(s, name, argv, frames, every, most):
+    """The staged litgl-compare on argv recorded for about `frames` frames
+    (at most 60 s: a loaded machine draws slowly; a fast program
+    overshoots), every `every`th compared up to `most`, starting its own
+    Xvfb; returns its report's rows."""
     out_dir = os.path.join(s.dir, name)
-    cmd = [s.tool("litgl-compare"), "--seconds", str(seconds), "--every", str(every), "--out",
-           out_dir, "--"] + argv
+    cmd = [s.tool("litgl-compare"), "--record-frames", str(frames), "--seconds", "60",
+           "--every", str(every), "--max-frames", str(most), "--out", out_dir, "--"] + argv
     env = {"DISPLAY": ""}
     rc, out, err = run_rc(cmd, env=env, timeout=240)
     check(os.path.isfile(os.path.join(out_dir, "index.html")), f"{name}: the report is written")
@@ -181,7 +183,7 @@ def t_compare_glxgears(a):
     ensure_package("glxgears", "mesa-utils")
     ensure_package("glretrace", "apitrace")
     s = Stage(a, "compare-glxgears")
-    out_dir, rows = compare(s, "glxgears", ["glxgears"], 2, 2)
+    out_dir, rows = compare(s, "glxgears", ["glxgears"], 20, 5, 6)
     # The comparison can see a difference: two different frames of the
     # same replay do differ.
     names = sorted(r["frame"] for r in rows)
@@ -201,7 +203,7 @@ def t_compare_screensavers(a):
     ensure_package("/usr/libexec/xscreensaver/superquadrics", "xscreensaver-gl")
     s = Stage(a, "compare-screensavers")
     for hack in SCREENSAVERS:
-        compare(s, hack, [f"/usr/libexec/xscreensaver/{hack}", "-window"], 3, 2)
+        compare(s, hack, [f"/usr/libexec/xscreensaver/{hack}", "-window"], 4, 1, 6)
 
 
 TESTS = {
