@@ -78,7 +78,8 @@ void cf_context_close(void *ctx)
  * gets a new context: the same answers, checked by the meson test
  * conformance-contexts. */
 bool cf_fresh_contexts, cf_fresh_mesa = true, cf_phong;
-float cf_tolerance;
+/* < 0: no --shading/--tolerance given, litgl's own setting (LITGL_SHADING) stands */
+float cf_tolerance = -1;
 
 static cf_ctx *kept[2]; /* [0] litgl, [1] Mesa */
 
@@ -100,7 +101,7 @@ static void set_lighter(enum cf_lighter who)
     if (who != CF_MESA) /* every time: a kept context keeps the last model */
         litglParameteri(LITGL_SPECULAR, cf_phong ? LITGL_PHONG : LITGL_BLINN);
 #ifdef LITGL_SHADING /* the refinement room's controls (issue 11), where built */
-    if (who != CF_MESA) {
+    if (who != CF_MESA && cf_tolerance >= 0) {
         litglParameteri(LITGL_SHADING, cf_tolerance > 0 ? LITGL_ADAPTIVE : LITGL_VERTEX);
         if (cf_tolerance > 0)
             litglParameterf(LITGL_TOLERANCE, cf_tolerance);
