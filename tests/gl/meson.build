@@ -32,3 +32,8 @@ test('env-bypass', test_env, args: ['float', 'bypass'], suite: 'gl', env: ['LITG
 test_phong_gl = executable('test_phong', 'test_phong.c', link_with: gl_harness, dependencies: gl_test_deps)
 test('phong-default', test_phong_gl, args: ['blinn'], suite: 'gl', env: ['LITGL_SPECULAR=', 'LITGL_BYPASS='])
 test('phong-env', test_phong_gl, args: ['phong'], suite: 'gl', env: ['LITGL_SPECULAR=phong', 'LITGL_BYPASS='])
+
+# Adaptive shading (src/refine): crack-freeness from every source and
+# primitive, attributes, budget, step-aside cases, GL_EQUAL multipass.
+test_adaptive = executable('test_adaptive', 'test_adaptive.c', link_with: gl_harness, dependencies: gl_test_deps)
+test('adaptive', test_adaptive, suite: ['gl', 'refine'], timeout: 300)

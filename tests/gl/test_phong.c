@@ -170,6 +170,14 @@ int main(int argc, char **argv)
     litglGetIntegerv(LITGL_SPECULAR, &model);
     T_CHECK(model == LITGL_PHONG, "a bad value leaves the model, got 0x%x", model);
     check_colour("phong after bad values", PHONG_VALUE);
+    /* The float entry points take the enum values as the other controls. */
+    GLfloat fmodel = 0;
+    litglGetFloatv(LITGL_SPECULAR, &fmodel);
+    T_CHECK(fmodel == (GLfloat)LITGL_PHONG, "litglGetFloatv reads LITGL_PHONG, got %g", fmodel);
+    litglParameterf(LITGL_SPECULAR, (GLfloat)LITGL_BLINN);
+    litglGetIntegerv(LITGL_SPECULAR, &model);
+    T_CHECK(model == LITGL_BLINN && glGetError() == GL_NO_ERROR, "litglParameterf(LITGL_SPECULAR, LITGL_BLINN)");
+    litglParameteri(LITGL_SPECULAR, LITGL_PHONG);
 
     /* Mesa's own lighting is Blinn whatever litgl's model (litgl's lists
      * are litgl's: under bypass only the immediate and array draws). */
