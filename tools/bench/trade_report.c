@@ -58,8 +58,9 @@ void bench_trade_print(const bench_options *o, const trade_results *t)
 {
     char name[32];
     printf("\nThe trade: vertex against adaptive shading, per-pixel oracle error in 8-bit levels over covered\n"
-           "pixels (median of %d frames, modes interleaved; the conformance run's sizes)%s\n",
-           o->reps, t->adaptive ? "" : " -- this build has no adaptive shading: vertex only");
+           "pixels (median of %d frames, modes interleaved; %s)%s\n", o->reps,
+           o->quick ? "quick: 64x64" : "the conformance run's sizes",
+           t->adaptive ? "" : " -- this build has no adaptive shading: vertex only");
     printf("| scene | shading | frame ms | x vertex | vertices | refined | oracle mean | max | within 2 |\n"
            "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
     for (int s = 0; s < TRADE_SCENES; s++)
@@ -130,12 +131,13 @@ static int plot_data(FILE *d, const trade_results *t, char *names, size_t size)
             continue;
         blocks++;
         snprintf(names + strlen(names), size - strlen(names), "%s%s", blocks > 1 ? " " : "", trade_scene_names[s]);
-        fprintf(d, "# %s: mode ms_ratio vertices oracle_mean oracle_max within2\n", trade_scene_names[s]);
+        fprintf(d, "# %s: mode ms_ratio vertices_drawn oracle_mean oracle_max within2\n", trade_scene_names[s]);
         for (int m = 0; m < TRADE_MODES; m++) {
             const trade_row *r = &t->row[s][m];
             if (r->measured && r->err.covered)
                 fprintf(d, "\"%s\" %g %lld %g %d %g\n", m ? trade_mode_name(m, name, sizeof name) + 9 : "vertex",
-                        r->ms / t->row[s][0].ms, r->lit, fmax(r->err.mean, 1e-3), r->err.max, r->err.within2);
+                        r->ms / t->row[s][0].ms, r->lit + r->refined, fmax(r->err.mean, 1e-3), r->err.max,
+                        r->err.within2);
         }
         fprintf(d, "\n\n");
     }
@@ -174,7 +176,7 @@ int bench_trade_plot(const bench_options *o, const trade_results *t)
             "set title 'frame time against oracle error (vertex, then tolerance 8 .. 0.5)'\n"
             "set xlabel 'frame time / vertex shading'\nset ylabel 'mean error vs per-pixel oracle, levels'\n"
             "plot for [i=0:%d] dat index i using 2:4 with linespoints pt 7 title word(names, i + 1)\n"
-            "set title 'vertices per frame against oracle error'\nset logscale x\nset xlabel 'vertices lit per frame'\n"
+            "set title 'vertices per frame against oracle error'\nset logscale x\nset xlabel 'vertices lit per frame (drawn + added by refinement)'\n"
             "plot for [i=0:%d] dat index i using 3:4 with linespoints pt 7 title word(names, i + 1)\n"
             "unset logscale x\nset title 'wobble: sphere-8, light orbiting (%d frames)'\n"
             "set xlabel 'frame'\nset ylabel 'error vs oracle, levels'\n"
