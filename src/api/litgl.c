@@ -118,6 +118,7 @@ GLAPI void APIENTRY litglParameterf(GLenum pname, GLfloat value)
     case LITGL_PRECISION:
     case LITGL_BYPASS:
     case LITGL_SHADING:
+    case LITGL_SPECULAR:
         litglParameteri(pname, (GLint)value);
         return;
     default:
@@ -133,7 +134,8 @@ GLAPI void APIENTRY litglGetFloatv(GLenum pname, GLfloat *value)
     case LITGL_REFINE_BUDGET: *value = c->refine_budget; return;
     case LITGL_PRECISION:
     case LITGL_BYPASS:
-    case LITGL_SHADING: {
+    case LITGL_SHADING:
+    case LITGL_SPECULAR: {
         GLint v = 0;
         litglGetIntegerv(pname, &v);
         *value = (GLfloat)v;
