@@ -46,6 +46,22 @@ static bool reserve(lgl_immediate *im, size_t n)
     return true;
 }
 
+/* An unlit glBegin(GL_QUADS) replayed from one of litgl's lists: the
+ * backend draws it as it draws its own list's quads when the vertices go
+ * into a list of its own (a name it hands out, in a namespace the program
+ * does not reach while litgl owns lists). */
+static void backend_list_begin(lgl_context *c)
+{
+    lgl_immediate *im = &c->imm;
+    const lgl_gl_table *gl = &c->gl;
+    if (!im->backend_list)
+        im->backend_list = gl->GenLists(1);
+    if (!im->backend_list)
+        return;
+    gl->NewList(im->backend_list, GL_COMPILE);
+    im->in_backend_list = true;
+}
+
 void lgl_vertex_begin(lgl_context *c, GLenum mode)
 {
     lgl_immediate *im = &c->imm;
@@ -58,8 +74,11 @@ void lgl_vertex_begin(lgl_context *c, GLenum mode)
     im->from_list = c->dl.depth > 0;
     lgl_eval_invalidate(im->eval);
     c->st.in_begin = true;
-    if (!im->buffering)
+    if (!im->buffering) {
+        if (im->from_list && mode == GL_QUADS)
+            backend_list_begin(c);
         c->gl.Begin(mode);
+    }
 }
 
 void lgl_vertex_vertex(lgl_context *c, float x, float y, float z, float w)
@@ -180,6 +199,11 @@ void lgl_vertex_end(lgl_context *c)
     s->in_begin = false;
     if (!im->buffering) {
         c->gl.End();
+        if (im->in_backend_list) {
+            c->gl.EndList();
+            c->gl.CallList(im->backend_list);
+            im->in_backend_list = false;
+        }
         atomic_fetch_add(&lgl_statistics.forwarded_draws, 1);
         return;
     }

@@ -83,6 +83,10 @@ typedef struct lgl_immediate {
     bool from_list;
     GLuint *seq;
     size_t seq_cap;
+    /* Unlit quads replayed from a list go through a display list of the
+     * backend's own (compiled, then called at glEnd), for the same split. */
+    GLuint backend_list;
+    bool in_backend_list;
 } lgl_immediate;
 
 /* Reusable buffers for one lit draw. */

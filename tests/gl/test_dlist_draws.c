@@ -214,6 +214,39 @@ static void s_lit_quads(dc_result *r)
     dc_error(r, "error");
 }
 
+/* The same split for unlit quads (drawn by the backend, with per-vertex
+ * colours), from glBegin/glEnd and from glDrawArrays in a list. */
+static void s_unlit_quads(dc_result *r)
+{
+    static const GLfloat c[4][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1}};
+    glNewList(1, GL_COMPILE);
+    glBegin(GL_QUADS);
+    for (int i = 0; i < 4; i++) {
+        glColor3fv(c[i]);
+        glVertex2fv(quad_verts[i]);
+    }
+    glEnd();
+    glEndList();
+    glVertexPointer(2, GL_FLOAT, 0, quad_verts);
+    glColorPointer(3, GL_FLOAT, 0, c);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glNewList(2, GL_COMPILE);
+    glDrawArrays(GL_QUADS, 0, 4);
+    glEndList();
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glDisableClientState(GL_COLOR_ARRAY);
+    for (GLuint l = 1; l <= 2; l++) {
+        glClear(GL_COLOR_BUFFER_BIT);
+        glCallList(l);
+        dc_image(r, "unlit quad from a list");
+        GLfloat cur[4];
+        glGetFloatv(GL_CURRENT_COLOR, cur);
+        dc_put(r, "current red after the list", cur[0]);
+    }
+    dc_error(r, "error");
+}
+
 /* A list compiled from glDrawArrays leaves the current normal as it was;
  * a lit line without a normal of its own then uses that normal. */
 static void s_current_after_arrays(dc_result *r)
@@ -323,5 +356,6 @@ int main(int argc, char **argv)
     bad += dc_compare("lit quads", s_lit_quads);
     bad += dc_compare("current attributes after a list of arrays", s_current_after_arrays);
     bad += dc_compare("generic attribute arrays", s_generic_attributes);
+    bad += dc_compare("unlit quads", s_unlit_quads);
     return bad ? 1 : 0;
 }
