@@ -23,6 +23,14 @@ shared_data = meson.project_source_root() / '..' / 'shared' / 'data'
 
 inc_public = include_directories('include')
 
+# The sanitizer build (build-asan) also checks float-to-integer conversions,
+# which -fsanitize=undefined leaves out: the fuzzer (tests/fuzz) sends
+# NaN, Inf and huge values through every conversion in litgl.
+if get_option('b_sanitize').contains('undefined')
+  add_project_arguments('-fsanitize=float-cast-overflow', language: ['c', 'cpp'])
+  add_project_link_arguments('-fsanitize=float-cast-overflow', language: ['c', 'cpp'])
+endif
+
 subdir('src/light')
 subdir('src')
 subdir('tools')

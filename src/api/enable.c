@@ -131,12 +131,17 @@ GLenum lgl_h_glGetError(void)
 {
     lgl_context *c = lgl_cur();
     if (c->st.in_begin) {
-        /* GetError itself is not allowed between Begin and End. */
-        return GL_INVALID_OPERATION;
+        /* glGetError is itself not allowed between glBegin and glEnd: as
+         * Mesa, it records GL_INVALID_OPERATION and returns 0. */
+        lgl_state_error(&c->st, GL_INVALID_OPERATION);
+        return GL_NO_ERROR;
     }
     GLenum e = c->st.error;
     if (e != GL_NO_ERROR) {
+        /* The latch holds the first error: what the backend recorded
+         * since is dropped, as GL drops every error after the first. */
         c->st.error = GL_NO_ERROR;
+        c->gl.GetError();
         return e;
     }
     return c->gl.GetError();

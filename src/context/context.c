@@ -92,6 +92,7 @@ static void make_ready(lgl_context *c)
         fprintf(stderr, "litgl: out of memory creating a context\n");
         abort();
     }
+    c->st.backend_error = c->gl.GetError;
     c->precision = precision_from_env();
     c->bypass = env_flag("LITGL_BYPASS");
     c->plan_serial = 0;

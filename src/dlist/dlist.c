@@ -91,6 +91,8 @@ static lgl_dl_name *insert(lgl_dl_space *s, GLuint n)
     memmove(&s->names[i + 1], &s->names[i], (s->count - i) * sizeof *s->names);
     s->count++;
     s->names[i] = (lgl_dl_name){.name = n, .list = NULL};
+    if (n > s->max_name)
+        s->max_name = n;
     return &s->names[i];
 }
 
@@ -302,12 +304,16 @@ GLuint lgl_h_glGenLists(GLsizei range)
         return 0;
     lgl_dl_space *s = c->dl.space;
     pthread_mutex_lock(&s->lock);
-    /* The first gap of `range` free names after 0. */
-    GLuint first = 1;
-    for (size_t i = lower_bound(s, 1); i < s->count; i++) {
-        if (s->names[i].name - first >= (GLuint)range)
-            break;
-        first = s->names[i].name + 1;
+    /* As Mesa: the names after the largest ever used while they fit,
+     * else the first gap of `range` free names after 0. */
+    GLuint first = s->max_name + 1;
+    if (UINT32_MAX - 1 - (GLuint)range <= s->max_name) {
+        first = 1;
+        for (size_t i = lower_bound(s, 1); i < s->count; i++) {
+            if (s->names[i].name - first >= (GLuint)range)
+                break;
+            first = s->names[i].name + 1;
+        }
     }
     /* GL creates an empty list for each name (glIsList is true). */
     bool ok = first != 0 && (GLuint)range - 1 <= UINT32_MAX - first;

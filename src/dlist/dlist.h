@@ -35,6 +35,7 @@ typedef struct lgl_dl_space {
     int refs;
     lgl_dl_name *names; /* sorted by name */
     size_t count, cap;
+    GLuint max_name; /* the largest name ever given a list (deleting it does not lower this) */
 } lgl_dl_space;
 
 typedef struct lgl_dl_state {

@@ -79,6 +79,8 @@ void lgl_state_free(lgl_state *s)
 
 void lgl_state_error(lgl_state *s, GLenum error)
 {
-    if (s->error == GL_NO_ERROR)
-        s->error = error;
+    if (s->error != GL_NO_ERROR)
+        return;
+    GLenum earlier = s->backend_error ? s->backend_error() : GL_NO_ERROR;
+    s->error = earlier != GL_NO_ERROR ? earlier : error;
 }

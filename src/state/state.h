@@ -65,6 +65,9 @@ typedef struct lgl_state {
 
     bool in_begin;
     GLenum error; /* the latched error, GL_NO_ERROR when none */
+    /* The backend's glGetError: GL keeps one error, the first, so an error
+     * the backend already holds goes into the latch ahead of litgl's. */
+    GLenum (*backend_error)(void);
     lgl_limits limits;
     uint64_t lighting_serial; /* bumped whenever anything in env changes */
     unsigned texgen[LGL_MAX_TEXTURE_UNITS]; /* GL_TEXTURE_GEN_S..Q enables, bits 0..3 */

@@ -51,6 +51,24 @@ def check(cond, msg):
 # Running things
 
 
+# The sanitizer pass of tools/dev test: the sanitizer runtimes (a colon
+# list) go first in LD_PRELOAD, ahead of the sanitizer build's liblitgl.so,
+# as ASan requires of a library preloaded into a process.
+SANITIZER_PRELOAD = os.environ.get("LITGL_SANITIZER_PRELOAD", "")
+
+
+def with_sanitizer_preload(cmd, env):
+    """env with the sanitizer runtimes ahead of whatever it preloads;
+    litgl-run is given them alone and puts litgl after them."""
+    if not SANITIZER_PRELOAD:
+        return env
+    if "LD_PRELOAD" in env:
+        env["LD_PRELOAD"] = SANITIZER_PRELOAD + ":" + env["LD_PRELOAD"]
+    elif os.path.basename(str(cmd[0])) == "litgl-run":
+        env["LD_PRELOAD"] = SANITIZER_PRELOAD
+    return env
+
+
 def run(cmd, env=None, timeout=120, expect_rc=0, what=None):
     """Run cmd; return (stdout, stderr).  Fails unless it exits expect_rc
     (None: any)."""
@@ -71,6 +89,7 @@ def run_rc(cmd, env=None, timeout=120, what=None):
               "LITGL_CAPTURE_FRAMES", "LITGL_PRECISION", "LITGL_DEBUG", "LITGL_OVERLAP"):
         full_env.pop(k, None)
     full_env.update(env or {})
+    full_env = with_sanitizer_preload(cmd, full_env)
     shown = " ".join(f"{k}={v}" for k, v in (env or {}).items())
     say(f"$ {shown + ' ' if shown else ''}{' '.join(str(c) for c in cmd)}")
     try:
@@ -389,6 +408,11 @@ def tsan_build(e):
 
 
 def t_threads_tsan(e):
+    if SANITIZER_PRELOAD:
+        # ThreadSanitizer cannot share a process with AddressSanitizer:
+        # this test builds its own TSan litgl, in the plain pass.
+        say("SKIP: threads-tsan runs in the plain pass of tools/dev test")
+        sys.exit(77)
     exe = tsan_build(e)
     supp = os.path.join(e.source, "tests", "preload", "tsan.supp")
     for api, extra in (("osmesa", []), ("egl", []), ("osmesa", ["--share-buffers"])):
@@ -420,7 +444,9 @@ def t_litgl_run(e):
                   "--frames", "2-5", "--debug", "--overlap=0", "--", "sh", "-c",
                   "echo $LD_PRELOAD $LITGL_STATS $LITGL_PRECISION $LITGL_BYPASS $LITGL_CAPTURE "
                   "$LITGL_CAPTURE_FRAMES $LITGL_DEBUG $LITGL_OVERLAP"])
-    check(out.split() == [e.lib, "1", "double", "1", "/x", "2-5", "1", "0"], "each option sets its LITGL_* variable")
+    preloaded = (SANITIZER_PRELOAD + ":" if SANITIZER_PRELOAD else "") + e.lib
+    check(out.split() == [preloaded, "1", "double", "1", "/x", "2-5", "1", "0"],
+          "each option sets its LITGL_* variable")
     # The build's own copy finds the build's library by itself.
     built = os.path.join(e.build, "tools", "litgl-run")
     out, _ = run([built, "--print-lib"])

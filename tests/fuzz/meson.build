@@ -1,0 +1,46 @@
+# tests/fuzz: the GL front fuzzer.  One generator and executor, built
+# twice: linked to litgl ahead of OSMesa, and to OSMesa alone (the honest
+# reference: no litgl in the process).  fuzz-run drives both on the same
+# seeded sequences, compares errors, queries, feedback and the framebuffer,
+# and minimizes a failure into a standalone C reproducer.
+fuzz_sources = files('fuzz_exec.c', 'gen.c', 'gen_arrays.c', 'gen_blocks.c', 'exec.c', 'exec_arrays.c',
+                     'exec_out.c', 'names.c')
+
+fuzz_exec_litgl = executable('fuzz-exec-litgl', fuzz_sources,
+  dependencies: [litgl_dep, osmesa_dep, m_dep])
+fuzz_exec_mesa = executable('fuzz-exec-mesa', fuzz_sources,
+  dependencies: [osmesa_dep, m_dep])
+# The driver links the generator (no GL) to know a sequence's length.
+fuzz_run = executable('fuzz-run', files('fuzz_run.c', 'minimize.c', 'names.c', 'gen.c', 'gen_arrays.c', 'gen_blocks.c'),
+  dependencies: [osmesa_dep.partial_dependency(compile_args: true, includes: true), m_dep])
+
+# The fixed-seed run (well under 60 s on a quiet machine, also under the
+# sanitizers): seeds 101..103, which compare clean at this commit (most
+# others find an open difference, see fuzz-open).  The long mode is
+# `build/tests/fuzz/fuzz-run --calls 10000000 --seed S`.
+test('fuzz-fixed', fuzz_run,
+  args: ['--seed', '101', '--calls', '900', '--per-sequence', '300',
+         '--out', meson.current_build_dir() / 'failures'],
+  depends: [fuzz_exec_litgl, fuzz_exec_mesa],
+  suite: 'fuzz',
+  timeout: 300)
+
+# Seeds 1..10 still find the open differences of tests/fuzz/README.md:
+# an expected failure until they are fixed (then meson reports an
+# unexpected pass, and this becomes a plain test).
+test('fuzz-open', fuzz_run,
+  args: ['--seed', '1', '--calls', '10000', '--per-sequence', '1000', '--no-minimize',
+         '--out', meson.current_build_dir() / 'failures-open'],
+  depends: [fuzz_exec_litgl, fuzz_exec_mesa],
+  suite: 'fuzz',
+  should_fail: true,
+  timeout: 600)
+
+# The bugs the fuzzer found, as regression tests; the same program on
+# OSMesa alone shows that the answers they expect are Mesa's.
+fuzz_found = executable('fuzz-test-found', files('test_found.c'),
+  dependencies: [litgl_dep, osmesa_dep])
+fuzz_found_mesa = executable('fuzz-test-found-mesa', files('test_found.c'),
+  dependencies: [osmesa_dep])
+test('fuzz-found', fuzz_found, suite: 'fuzz', timeout: 60)
+test('fuzz-found-mesa', fuzz_found_mesa, suite: 'fuzz', timeout: 60)
