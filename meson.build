@@ -35,6 +35,13 @@ foreach d : ['libdir', 'libexecdir']
   litgl_bin_to += {d: relative ? litgl_up_from_bin + get_option(d) : get_option('prefix') / get_option(d)}
 endforeach
 litgl_install_rpath = litgl_bin_to['libdir'].startswith('/') ? litgl_bin_to['libdir'] : '$ORIGIN/' + litgl_bin_to['libdir']
+# The sanitizer build (build-asan) also checks float-to-integer conversions,
+# which -fsanitize=undefined leaves out: the fuzzer (tests/fuzz) sends
+# NaN, Inf and huge values through every conversion in litgl.
+if get_option('b_sanitize').contains('undefined')
+  add_project_arguments('-fsanitize=float-cast-overflow', language: ['c', 'cpp'])
+  add_project_link_arguments('-fsanitize=float-cast-overflow', language: ['c', 'cpp'])
+endif
 
 subdir('src/light')
 subdir('src/refine')

@@ -161,7 +161,10 @@ GLenum lgl_h_glGetError(void)
     }
     GLenum e = c->st.error;
     if (e != GL_NO_ERROR) {
+        /* The latch holds the first error: what the backend recorded
+         * since is dropped, as GL drops every error after the first. */
         c->st.error = GL_NO_ERROR;
+        c->gl.GetError();
         return e;
     }
     return c->gl.GetError();

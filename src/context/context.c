@@ -109,6 +109,7 @@ static void make_ready(lgl_context *c)
         fprintf(stderr, "litgl: out of memory creating a context\n");
         abort();
     }
+    c->st.backend_error = c->gl.GetError;
     c->precision = precision_from_env();
     c->phong = phong_from_env();
     c->bypass = env_flag("LITGL_BYPASS");
