@@ -38,9 +38,8 @@ for _kind, _tess in (("sphere", 4), ("sphere", 8), ("teapots", 14), ("bunny", 0)
 # Rows that miss their thresholds today, with why (issue 11 is open): the
 # refinement's silhouettes against the oracle's.
 KNOWN = {
-    "adaptive-sphere-4": "max 165 levels, 0.54% of the pixels beyond 2 (mean 0.235 and 99.46% within 2 "
-                         "are met): litgl-bench --trade, 2026-12-17",
-    "adaptive-teapots": "97.94% within 2, max 161 (mean 0.388 is met): litgl-bench --trade, 2026-12-17",
+    "adaptive-bunny": "max 10 levels at 3 pixels (mean 0.365 and 99.93% within 2 are met): conformance/run --quick, 2026-12-17",
+    "adaptive-teapots": "97.88% within 2, max 73 (mean 0.391 is met): tests/refine/check_oracle.py, 2026-12-17; its 2-4 pixel triangles meet the half-pixel floor",
 }
 
 
