@@ -8,7 +8,7 @@ out=$2
 rm -rf "$out"
 "$bench" --quick --out "$out" > "$out.log" 2>&1 || { cat "$out.log"; exit 1; }
 cat "$out.log"
-for section in kernel kernel_isa frame trade overlap; do
+for section in kernel kernel_isa frame trade overlap small; do
     grep -q "^$section," "$out/bench.csv" || { echo "bench.csv: no $section rows"; exit 1; }
 done
 # the PNG signature, and a plot of a sensible size
