@@ -8,7 +8,7 @@ out=$2
 rm -rf "$out"
 "$bench" --quick --out "$out" > "$out.log" 2>&1 || { cat "$out.log"; exit 1; }
 cat "$out.log"
-for section in kernel kernel_isa frame trade overlap trade_adaptive trade_wobble; do
+for section in kernel kernel_isa frame trade overlap trade_adaptive trade_wobble small; do
     grep -q "^$section," "$out/bench.csv" || { echo "bench.csv: no $section rows"; exit 1; }
 done
 # the PNG signature, and a plot of a sensible size
