@@ -203,7 +203,13 @@ def sh(cmd, cwd, timeout, env=None):
 
 
 def prepare_scratch(scratch):
-    """A copy of the tree (sources only) at scratch, configured once."""
+    """A copy of the tree (sources only) at scratch, configured once.  The
+    tests read ../shared/data beside the tree: a link to it beside the
+    copy."""
+    shared, beside = os.path.join(ROOT, "..", "shared"), os.path.join(scratch, "..", "shared")
+    if os.path.isdir(shared) and not os.path.exists(beside):
+        os.makedirs(os.path.dirname(os.path.abspath(beside)), exist_ok=True)
+        os.symlink(os.path.realpath(shared), beside)
     if not os.path.isdir(os.path.join(scratch, "build")):
         os.makedirs(scratch, exist_ok=True)
         tar = subprocess.Popen(["tar", "cf", "-", "--exclude=./build", "--exclude=./build-*", "--exclude=./.git",
@@ -216,24 +222,34 @@ def prepare_scratch(scratch):
         sys.exit("the unmutated scratch tree does not build:\n" + out[-2000:])
 
 
-def suite_tests(scratch, suites):
+def suite_tests(scratch, suites, max_seconds, names=None):
     """The tests of the suites, as (name, cmd, env, cwd), fastest first
-    (each timed once on the unmutated tree, which must pass them)."""
+    (each timed once on the unmutated tree, which must pass them; the times
+    are kept in scratch/baseline.json for the next run), without those
+    slower than max_seconds (0: all)."""
     out = subprocess.check_output(["meson", "introspect", "--tests", "build"], cwd=scratch)
     tests = []
     for t in json.loads(out):
-        if not set(suites) & {s.split(":")[-1] for s in t["suite"]}:
+        if not set(suites) & {s.split(":")[-1] for s in t["suite"]} or (names and t["name"] not in names):
             continue
         env = dict(os.environ)
         env.update(t.get("env") or {})
         tests.append({"name": t["name"], "cmd": t["cmd"], "env": env, "cwd": t.get("workdir") or
                       os.path.join(scratch, "build"), "timeout": t.get("timeout") or 300})
+    cache_path = os.path.join(scratch, "baseline.json")
+    cache = json.load(open(cache_path)) if os.path.exists(cache_path) else {}
     for t in tests:
+        if t["name"] in cache:
+            t["seconds"] = cache[t["name"]]
+            continue
         start = time.time()
         rc, out = sh(t["cmd"], t["cwd"], t["timeout"], t["env"])
-        t["seconds"] = time.time() - start
+        t["seconds"] = cache[t["name"]] = time.time() - start
         if rc != 0:
             sys.exit("test %s fails on the unmutated tree:\n%s" % (t["name"], out[-2000:]))
+    with open(cache_path, "w") as fh:
+        json.dump(cache, fh)
+    tests = [t for t in tests if not max_seconds or t["seconds"] <= max_seconds]
     tests.sort(key=lambda t: t["seconds"])
     return tests
 
@@ -245,8 +261,9 @@ def targets(scratch, tests):
     out = {os.path.relpath(os.path.realpath(os.path.join(build, "src", "liblitgl.so")), build)}
     for t in tests:
         for arg in t["cmd"]:
-            if os.path.isabs(arg) and arg.startswith(build + os.sep) and os.path.isfile(arg):
-                out.add(os.path.relpath(arg, build))
+            real = os.path.realpath(arg) if os.path.isabs(arg) else ""
+            if real.startswith(os.path.realpath(build) + os.sep) and os.path.isfile(real):
+                out.add(os.path.relpath(real, os.path.realpath(build)))
     return sorted(out)
 
 
@@ -289,6 +306,10 @@ def main():
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--timeout", type=float, default=600, help="seconds per mutant, build and tests")
     ap.add_argument("--scratch", default="/tmp/litgl-mutation")
+    ap.add_argument("--max-test-seconds", type=float, default=0,
+                    help="leave out tests slower than this on the unmutated tree")
+    ap.add_argument("--tests", nargs="+", help="only these tests of the suites (by name)")
+    ap.add_argument("--budget", type=float, default=0, help="start no mutant after this many seconds")
     ap.add_argument("--list", action="store_true")
     ap.add_argument("--only", type=int, nargs="+")
     ap.add_argument("--out")
@@ -309,11 +330,15 @@ def main():
         print("%d mutants (%d in %s)" % (len(chosen), len(muts), " ".join(args.src)))
         return 0
     prepare_scratch(args.scratch)
-    tests = suite_tests(args.scratch, args.suites)
+    tests = suite_tests(args.scratch, args.suites, args.max_test_seconds, args.tests)
     print("%d tests of %s, %.0f s unmutated" % (len(tests), " ".join(args.suites), sum(t["seconds"] for t in tests)))
     counts = {"killed": 0, "survived": 0, "stillborn": 0}
     lines = []
+    began = time.time()
     for m in chosen:
+        if args.budget and time.time() - began > args.budget:
+            print("budget of %.0f s spent: %d mutants not run" % (args.budget, len(chosen) - sum(counts.values())))
+            break
         start = time.time()
         verdict, why = run_mutant(args.scratch, m, tests, args.timeout)
         counts[verdict] += 1
@@ -323,8 +348,9 @@ def main():
     # leave the scratch build matching the tree
     sh(["ninja", "-C", "build"], args.scratch, 3600)
     total = counts["killed"] + counts["survived"]
-    summary = "killed %d / %d (%d survived, %d stillborn not counted; %d sampled of %d, seed %d)" % (
-        counts["killed"], total, counts["survived"], counts["stillborn"], len(chosen), len(muts), args.seed)
+    summary = "killed %d / %d (%d survived, %d stillborn not counted; %d run of %d chosen of %d, seed %d)" % (
+        counts["killed"], total, counts["survived"], counts["stillborn"], sum(counts.values()), len(chosen),
+        len(muts), args.seed)
     print(summary)
     if args.out:
         with open(args.out, "w") as fh:
