@@ -29,11 +29,13 @@ static inline bool lgl_api_outside_begin(lgl_context *c)
     return false;
 }
 
-/* Primitive modes: GL 1.x's ten, and the adjacency modes a compatibility
- * backend also draws. */
+/* Primitive modes: GL 1.x's ten, and the adjacency modes and GL_PATCHES a
+ * compatibility backend also draws (GL_PATCHES only with a tessellation
+ * program: the backend judges). */
 static inline bool lgl_valid_mode(GLenum mode)
 {
-    return mode <= GL_POLYGON || (mode >= GL_LINES_ADJACENCY && mode <= GL_TRIANGLE_STRIP_ADJACENCY);
+    return mode <= GL_POLYGON || (mode >= GL_LINES_ADJACENCY && mode <= GL_TRIANGLE_STRIP_ADJACENCY) ||
+           mode == GL_PATCHES;
 }
 
 /* GL's conversions of integer colour and normal components. */

@@ -7,6 +7,21 @@
 #include "api.h"
 #include "forward.h"
 
+/* glBegin(GL_PATCHES) is valid only with a tessellation program bound:
+ * the backend judges, and keeps its error (after one already pending). */
+static bool backend_begins_patches(lgl_context *c)
+{
+    GLenum pending = c->gl.GetError();
+    c->gl.Begin(GL_PATCHES);
+    GLenum e = c->gl.GetError();
+    if (pending != GL_NO_ERROR || e != GL_NO_ERROR)
+        lgl_state_error(&c->st, pending != GL_NO_ERROR ? pending : e);
+    if (e != GL_NO_ERROR)
+        return false;
+    c->gl.End(); /* lgl_vertex_begin begins it again, lit or not */
+    return true;
+}
+
 void lgl_h_glBegin(GLenum mode)
 {
     lgl_context *c = lgl_cur();
@@ -17,6 +32,8 @@ void lgl_h_glBegin(GLenum mode)
             c->gl.Begin(mode);
         return;
     }
+    if (mode == GL_PATCHES && !c->bypass && !backend_begins_patches(c))
+        return;
     lgl_vertex_begin(c, mode);
 }
 

@@ -323,6 +323,25 @@ static void stipple_list(outcome *o) { pixel_list_in_begin(o, c_stipple); }
 static void teximage2d_list(outcome *o) { pixel_list_in_begin(o, c_teximage2d); }
 static void teximage1d_list(outcome *o) { pixel_list_in_begin(o, c_teximage1d); }
 
+/* ---- GL_PATCHES is a primitive mode of the backend's context (GL 4):
+ * without a tessellation program Mesa refuses the draw with
+ * GL_INVALID_OPERATION, not GL_INVALID_ENUM (piglit's tessellation tests
+ * draw GL_PATCHES) ---- */
+
+static void patches(outcome *o)
+{
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, (const GLfloat[9]){0});
+    glDrawArrays(0x000E /* GL_PATCHES */, 0, 3);
+    o->err[0] = glGetError();
+    glBegin(0x000E);
+    glEnd();
+    o->err[1] = glGetError();
+    t_lit_view();
+    glDrawArrays(0x000E, 0, 3);
+    o->err[2] = glGetError();
+}
+
 /* ---- glEnable/glDisable/glIsEnabled of a client array: Mesa takes them
  * as glEnableClientState/glDisableClientState ---- */
 
@@ -424,6 +443,7 @@ int main(void)
     check_pixel_list("list of glTexImage2D inside glBegin/glEnd", teximage2d_list);
     check_pixel_list("list of glTexImage1D inside glBegin/glEnd", teximage1d_list);
 
+    compare("glDrawArrays(GL_PATCHES), glBegin(GL_PATCHES)", patches, 0);
     compare("glEnable/glIsEnabled(client arrays)", enabled_arrays, 4);
     check_enabled_arrays_lit(false);
     check_enabled_arrays_lit(true);
