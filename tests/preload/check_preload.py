@@ -434,7 +434,7 @@ def t_threads_tsan(e):
 def t_litgl_run(e):
     out, _ = run([e.litgl_run, "--help"])
     for opt in ("--precision", "--specular", "--stats", "--bypass", "--capture", "--frames", "--overlap", "--debug",
-                "--lib"):
+                "--lib", "--shading", "--tolerance", "--refine-budget"):
         check(opt in out, f"--help documents {opt}")
     run([e.litgl_run, "--bogus", "true"], expect_rc=125)
     run([e.litgl_run, "--precision", "quad", "true"], expect_rc=125)
@@ -445,8 +445,6 @@ def t_litgl_run(e):
         check(out.split() == [model], f"--specular {model} sets LITGL_SPECULAR")
     run([e.litgl_run, "--lib", "/nonexistent/liblitgl.so", "true"], expect_rc=125)
     # adaptive shading's options (src/refine)
-    for opt in ("--shading", "--tolerance", "--refine-budget"):
-        check(opt in out, f"--help documents {opt}")
     for bad in (["--shading", "phong"], ["--tolerance", "0"], ["--tolerance", "-1"], ["--refine-budget", "x"]):
         run([e.litgl_run] + bad + ["true"], expect_rc=125)
     out2, _ = run([e.litgl_run, "--lib", e.lib, "--shading=adaptive", "--tolerance", "0.5", "--refine-budget=8",
