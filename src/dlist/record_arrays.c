@@ -24,6 +24,11 @@ static bool restart_index(lgl_context *c, GLenum type, GLuint *index)
     const lgl_gl_table *gl = &c->gl;
     if (!gl->PrimitiveRestartIndex && !gl->PrimitiveRestartIndexNV)
         return false;
+    /* Inside the backend's own glBegin (an unlit primitive) every query,
+     * glGetError too, is GL_INVALID_OPERATION: nothing can be asked, and
+     * the element is recorded as a vertex (piglit gl-1.0-beginend-coverage). */
+    if (lgl_dl_backend_in_begin(c))
+        return false;
     GLenum pending = gl->GetError();
     bool fixed = gl->IsEnabled(GL_PRIMITIVE_RESTART_FIXED_INDEX);
     bool on = fixed || gl->IsEnabled(GL_PRIMITIVE_RESTART) || gl->IsEnabled(GL_PRIMITIVE_RESTART_NV);

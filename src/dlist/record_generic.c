@@ -60,6 +60,11 @@ void lgl_generic_begin(lgl_context *c, lgl_generic_set *set)
     set->n = 0;
     if (!gl->GetVertexAttribiv || !gl->GetVertexAttribPointerv || !gl->GetBufferSubData)
         return;
+    /* Inside the backend's own glBegin every query (glGetError too) is
+     * GL_INVALID_OPERATION: nothing can be read there, so no generic array
+     * is recorded (piglit gl-1.0-beginend-coverage, glArrayElement). */
+    if (lgl_dl_backend_in_begin(c))
+        return;
     /* An error the queries give (a backend without generic attributes) is
      * litgl's; one the program had pending is kept. */
     GLenum pending = gl->GetError();

@@ -323,6 +323,44 @@ static void stipple_list(outcome *o) { pixel_list_in_begin(o, c_stipple); }
 static void teximage2d_list(outcome *o) { pixel_list_in_begin(o, c_teximage2d); }
 static void teximage1d_list(outcome *o) { pixel_list_in_begin(o, c_teximage1d); }
 
+/* ---- glArrayElement compiled and executed inside an unlit glBegin/glEnd
+ * (piglit gl-1.0-beginend-coverage): allowed there, no error at all, with
+ * and without an enabled vertex array.  Checked against Mesa 22.3.6 alone
+ * (no litgl loaded), as the pixel lists above: it gave 0, 0 both times
+ * (a program linked to OSMesa alone). ---- */
+static const GLfloat one_vertex[3] = {0, 0, 0};
+
+static void array_element_list(outcome *o)
+{
+    for (int en = 0; en < 2; en++) {
+        if (en) {
+            glVertexPointer(3, GL_FLOAT, 0, one_vertex);
+            glEnableClientState(GL_VERTEX_ARRAY);
+        }
+        GLuint list = glGenLists(1);
+        glNewList(list, GL_COMPILE_AND_EXECUTE);
+        glBegin(GL_POINTS);
+        glArrayElement(0);
+        glEnd();
+        glEndList();
+        o->err[2 * en] = glGetError();
+        glCallList(list);
+        o->err[2 * en + 1] = glGetError();
+        glDeleteLists(list, 1);
+    }
+}
+
+static void check_array_element_list(void)
+{
+    outcome l;
+    run(array_element_list, false, &l);
+    for (int i = 0; i < 4; i++)
+        T_CHECK(l.err[i] == GL_NO_ERROR, "glArrayElement in a GL_COMPILE_AND_EXECUTE glBegin: error %d is 0x%x, "
+                "Mesa's 0", i, l.err[i]);
+    printf("  %-44s errors 0x%x 0x%x 0x%x 0x%x\n", "array element compiled and executed in glBegin", l.err[0],
+           l.err[1], l.err[2], l.err[3]);
+}
+
 /* ---- GL_PATCHES is a primitive mode of the backend's context (GL 4):
  * without a tessellation program Mesa refuses the draw with
  * GL_INVALID_OPERATION, not GL_INVALID_ENUM (piglit's tessellation tests
@@ -442,6 +480,7 @@ int main(void)
     check_pixel_list("list of glPolygonStipple inside glBegin/glEnd", stipple_list);
     check_pixel_list("list of glTexImage2D inside glBegin/glEnd", teximage2d_list);
     check_pixel_list("list of glTexImage1D inside glBegin/glEnd", teximage1d_list);
+    check_array_element_list();
 
     compare("glDrawArrays(GL_PATCHES), glBegin(GL_PATCHES)", patches, 0);
     compare("glEnable/glIsEnabled(client arrays)", enabled_arrays, 4);
