@@ -356,11 +356,13 @@ LGL_INLINE void KN(pow_log_exp)(const V x[PW], REAL e, V r[PW])
  * exponents go through log and exp. */
 LGL_INLINE void KN(pow_n)(const V x[PW], REAL e, V r[PW])
 {
-    int n = (int)e;
-    if (!(e >= C(1) && e <= C(128) && (REAL)n == e)) {
+    /* The range first: converting an exponent outside int's range (the
+     * light core takes any double from its caller) is undefined. */
+    if (!(e >= C(1) && e <= C(128)) || (REAL)(int)e != e) {
         KN(pow_log_exp)(x, e, r);
         return;
     }
+    int n = (int)e;
     V base[PW], acc[PW];
     EACH base[k] = x[k], acc[k] = VS(1);
     for (;;) {
