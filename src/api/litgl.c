@@ -119,6 +119,12 @@ GLAPI void APIENTRY litglParameterf(GLenum pname, GLfloat value)
     case LITGL_BYPASS:
     case LITGL_SHADING:
     case LITGL_SPECULAR:
+        /* every valid value is an enum or GL_TRUE/GL_FALSE: a float outside
+         * int's range (or NaN) is none, and converting it is undefined */
+        if (!(value >= -2147483648.0f && value < 2147483648.0f)) {
+            lgl_state_error(&c->st, GL_INVALID_ENUM);
+            return;
+        }
         litglParameteri(pname, (GLint)value);
         return;
     default:

@@ -313,6 +313,15 @@ static void test_controls(void)
     litglParameteri(LITGL_REFINE_BUDGET, 8);
     litglGetFloatv(LITGL_REFINE_BUDGET, &f);
     T_CHECK(f == 8.0f, "litglParameteri sets the budget: %g", f);
+    /* an enum control given a float no enum is (the conversion would be
+     * undefined: the sanitizer pass checks float-cast-overflow) */
+    float not_enum[] = {NAN, 1e30f, -1e30f};
+    for (int k = 0; k < 3; k++) {
+        litglParameterf(LITGL_SHADING, not_enum[k]);
+        T_CHECK(glGetError() == GL_INVALID_ENUM, "shading %g is GL_INVALID_ENUM", not_enum[k]);
+    }
+    litglGetIntegerv(LITGL_SHADING, &v);
+    T_CHECK(v == LITGL_ADAPTIVE, "a float shading changed the state");
     litglParameterf(0x1F90FF, 1);
     T_CHECK(glGetError() == GL_INVALID_ENUM, "an unknown pname is GL_INVALID_ENUM");
     litglGetFloatv(0x1F90FF, &f);
