@@ -16,7 +16,7 @@ static void flt(FILE *f, float x)
         fputs("NAN", f);
     else if (isinf(x))
         fputs(x > 0 ? "INFINITY" : "-INFINITY", f);
-    else if (x == (float)(int)x && fabsf(x) < 1e6f)
+    else if (fabsf(x) < 1e6f && x == (float)(int)x) /* the range first: (int)6e29 is undefined */
         fprintf(f, "%d.0f", (int)x);
     else
         fprintf(f, "%.9gf", (double)x);
