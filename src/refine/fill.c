@@ -12,7 +12,7 @@
 
 #include "refine_internal.h"
 
-enum { SAMPLES = 4, CHUNK = 256, SMALL_PIXELS = 8 };
+enum { SAMPLES = 4, CHUNK = 256, SMALL_PIXELS = 4 };
 
 static const float sample_weights[SAMPLES][3] = {
     {1.0f / 3, 1.0f / 3, 1.0f / 3},
@@ -69,11 +69,13 @@ static bool sample_levels(lgl_refine_work *w, const lgl_plan *plan, const lgl_re
         for (size_t t = t0; t < ntris && t < t0 + CHUNK; t++) {
             w->level[t] = 1;
             double px = largest_side(w, t);
-            if (!distinct(tris + 3 * t) || !(px >= 2 * p->min_pixels))
-                continue;
+            if (!distinct(tris + 3 * t) || !(px >= 2 * p->min_pixels) || refine_small(p, px))
+                continue; /* small ones: their pixel centres instead (samples.c) */
             size_t c[3] = {tris[3 * t], tris[3 * t + 1], tris[3 * t + 2]};
-            /* a triangle a few pixels across has room for a highlight only
-             * about its centre: one sample */
+            /* triangles under the sampling size do not come here (samples.c
+             * tests their pixel centres); the others get four samples (with
+             * one under 8 pixels, the bunny's terminators were missed by up
+             * to 10 levels); one under SMALL_PIXELS when sampling is off */
             int ns = px >= SMALL_PIXELS ? SAMPLES : 1;
             at[n] = st->nverts;
             count[n] = ns;
@@ -117,6 +119,8 @@ static int capped(const lgl_refine_work *w, size_t t, int limit)
 {
     int n = w->level[t];
     bool split = finest_side(w, t) > 0;
+    if (n == 0) /* filled about its own pixel-centre points */
+        return 0;
     if (limit == 0)
         return split ? 3 : 1;
     n = n < limit ? n : limit;
@@ -264,13 +268,18 @@ bool refine_fill(lgl_refine_work *w, const lgl_plan *plan, const lgl_refine_para
     if (!refine_grow((void **)&w->level, &w->level_cap, ntris + 1, sizeof *w->level) ||
         !sample_levels(w, plan, p, m, tris, ntris))
         return false;
-    int limit = budget_limit(w, ntris, budget);
+    /* the least the split triangles need (a centre each) stays for them */
+    size_t need = cost(w, ntris, 0), used = 0;
+    if (!refine_sample_interiors(w, plan, p, m, tris, ntris, budget > need ? budget - need : 0, &used))
+        return false;
+    int limit = budget_limit(w, ntris, budget - used);
     size_t first = m->nverts;
     for (size_t t = 0; t < ntris; t++) {
         const unsigned *c = tris + 3 * t;
         int n = distinct(c) ? capped(w, t, limit) : 1;
-        bool ok = n >= 3 ? fill_triangle(w, m, c, t, n) && refine_push_triangle(&m->parents, c[0], c[1], c[2])
-                         : refine_push_triangle(&m->kept, c[0], c[1], c[2]);
+        bool ok = n == 0    ? refine_fan_fill(w, p, m, c, t) && refine_push_triangle(&m->parents, c[0], c[1], c[2])
+                  : n >= 3 ? fill_triangle(w, m, c, t, n) && refine_push_triangle(&m->parents, c[0], c[1], c[2])
+                           : refine_push_triangle(&m->kept, c[0], c[1], c[2]);
         if (!ok)
             return false;
     }

@@ -90,6 +90,8 @@ void lgl_refine_work_free(lgl_refine_work *w)
     free(w->win);
     free(w->level);
     free(w->soa);
+    free(w->cand);
+    free(w->inner);
     lgl_refine_mesh_free(&w->stage);
     free(w);
 }
@@ -235,24 +237,31 @@ static bool vertex_before(const lgl_refine_mesh *m, unsigned i, unsigned j)
     return i < j; /* the same data: either order gives the same points */
 }
 
-static void window_coords(lgl_refine_work *w, const lgl_refine_params *p, const lgl_refine_mesh *m)
+bool refine_project(const lgl_refine_params *p, const float *v, double out[3])
 {
     const double *M = p->mvp;
+    double c[4];
+    for (int r = 0; r < 4; r++)
+        c[r] = M[r] * v[0] + M[4 + r] * v[1] + M[8 + r] * v[2] + M[12 + r] * v[3];
+    out[0] = p->viewport[0] + (c[0] / c[3] * 0.5 + 0.5) * p->viewport[2];
+    out[1] = p->viewport[1] + (c[1] / c[3] * 0.5 + 0.5) * p->viewport[3];
+    out[2] = c[3];
+    return c[3] > 1e-6 && isfinite(c[0]) && isfinite(c[1]);
+}
+
+static void window_coords(lgl_refine_work *w, const lgl_refine_params *p, const lgl_refine_mesh *m)
+{
     for (size_t i = 0; i < m->nverts; i++) {
-        const float *v = m->data[LGL_REFINE_POS] + 4 * i;
-        double c[4];
-        for (int r = 0; r < 4; r++)
-            c[r] = M[r] * v[0] + M[4 + r] * v[1] + M[8 + r] * v[2] + M[12 + r] * v[3];
-        double *o = w->win + 3 * i;
-        o[2] = c[3] > 1e-6 && isfinite(c[0]) && isfinite(c[1]) ? 1 : 0;
-        o[0] = p->viewport[0] + (c[0] / c[3] * 0.5 + 0.5) * p->viewport[2];
-        o[1] = p->viewport[1] + (c[1] / c[3] * 0.5 + 0.5) * p->viewport[3];
+        double o[3];
+        bool valid = refine_project(p, m->data[LGL_REFINE_POS] + 4 * i, o);
+        double *out = w->win + 4 * i;
+        out[0] = o[0], out[1] = o[1], out[2] = valid, out[3] = o[2];
     }
 }
 
 static double edge_pixels(const lgl_refine_work *w, unsigned a, unsigned b)
 {
-    const double *pa = w->win + 3 * (size_t)a, *pb = w->win + 3 * (size_t)b;
+    const double *pa = w->win + 4 * (size_t)a, *pb = w->win + 4 * (size_t)b;
     if (pa[2] == 0 || pb[2] == 0)
         return INFINITY; /* through or behind the eye: the cap bounds it */
     return hypot(pa[0] - pb[0], pa[1] - pb[1]);
@@ -444,7 +453,7 @@ static bool prepare_work(lgl_refine_work **wp, const lgl_refine_mesh *m)
     }
     for (int k = 0; k < 4; k++)
         w->stage.has_lit[k] = m->has_lit[k];
-    return refine_grow((void **)&w->win, &w->win_cap, 3 * m->nverts, sizeof(double));
+    return refine_grow((void **)&w->win, &w->win_cap, 4 * m->nverts, sizeof(double));
 }
 
 size_t lgl_refine(lgl_refine_work **wp, const lgl_plan *plan, const lgl_refine_params *p, lgl_refine_mesh *m,
@@ -462,7 +471,8 @@ size_t lgl_refine(lgl_refine_work **wp, const lgl_plan *plan, const lgl_refine_p
      * the edges may use only what that leaves */
     size_t reserve = ntris < p->max_new ? ntris : p->max_new;
     size_t edge_budget = p->max_new - reserve;
-    if (!split_edges(w, plan, p, m, &edge_budget) || !sort_points(w))
+    if (!split_edges(w, plan, p, m, &edge_budget) || !refine_sample_edges(w, plan, p, m, &edge_budget) ||
+        !sort_points(w))
         return (size_t)-1;
     size_t left = p->max_new - (m->nverts - before);
     if (!refine_fill(w, plan, p, m, tris, ntris, left))

@@ -58,6 +58,10 @@ typedef struct lgl_refine_params {
     double mvp[16];     /* column-major projection * modelview */
     double viewport[4]; /* x, y, width, height */
     double min_pixels;  /* the screen-space floor: no piece shorter */
+    /* Edges and triangles shorter than this (pixels; 0: none) reach the
+     * screen only as their colour at the pixel centres they cover: those
+     * points are tested too, and added where off (src/refine/samples.c). */
+    double sample_pixels;
 } lgl_refine_params;
 
 /* Reusable memory of lgl_refine (edges, samples, staging). */

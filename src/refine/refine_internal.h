@@ -27,6 +27,21 @@ typedef struct refine_segment {
     double t0, t1;
 } refine_segment;
 
+/* A pixel centre a small edge or triangle covers (samples.c): its owner
+ * (edge or triangle), its weights over the owner's vertices (object
+ * space, so perspective-correct) and, for an edge, the parameter from a. */
+typedef struct refine_sample {
+    unsigned owner;
+    float wt[3];
+    double t;
+} refine_sample;
+
+/* A pixel centre kept inside triangle tri, as vertex `vertex`. */
+typedef struct refine_inner {
+    size_t tri;
+    unsigned vertex;
+} refine_inner;
+
 struct lgl_refine_work {
     uint64_t *keys; /* edge hash: (lo << 32 | hi) + 1, 0 empty */
     unsigned *slot_edge;
@@ -39,10 +54,14 @@ struct lgl_refine_work {
     size_t npts, pts_cap, sorted_cap;
     refine_segment *seg, *next;
     size_t seg_cap, next_cap;
-    double *win; /* 3 per vertex: window x, y, valid */
+    double *win; /* 4 per vertex: window x, y, valid, clip w */
     size_t win_cap;
     int *level; /* per triangle: the inner level */
     size_t level_cap;
+    refine_sample *cand; /* pixel-centre candidates (samples.c) */
+    size_t cand_cap;
+    refine_inner *inner; /* kept interior pixel-centre points, by triangle */
+    size_t ninner, inner_cap;
     lgl_refine_mesh stage; /* candidate vertices, lit before they are kept */
     float *soa;            /* lighting staging */
 };
@@ -73,6 +92,24 @@ bool refine_push_triangle(lgl_refine_tris *l, unsigned a, unsigned b, unsigned c
 /* Copy vertex s of src (channels and lit colours) to the end of dst. */
 bool refine_append(lgl_refine_mesh *dst, const lgl_refine_mesh *src, size_t s);
 bool refine_grow(void **p, size_t *cap, size_t need, size_t size);
+
+/* Window x, y and clip w of object-space position v (4 floats); false
+ * when it is not in front of the eye or not finite. */
+bool refine_project(const lgl_refine_params *p, const float *v, double out[3]);
+
+/* Below the sampling size (samples.c): the pixel centres an edge passes
+ * through, and those inside a triangle, where the lit colour is off. */
+bool refine_small(const lgl_refine_params *p, double pixels);
+bool refine_sample_edges(lgl_refine_work *w, const lgl_plan *plan, const lgl_refine_params *p, lgl_refine_mesh *m,
+                         size_t *budget);
+/* Marks the triangles given interior points with level 0; returns false
+ * when out of memory, the points added in *used. */
+bool refine_sample_interiors(lgl_refine_work *w, const lgl_plan *plan, const lgl_refine_params *p,
+                             lgl_refine_mesh *m, const unsigned *tris, size_t ntris, size_t budget, size_t *used);
+/* Triangle t (level 0) as a fan about its first interior point, the others
+ * inserted in the piece holding them; its edges' points on its boundary. */
+bool refine_fan_fill(lgl_refine_work *w, const lgl_refine_params *p, lgl_refine_mesh *m, const unsigned *corner,
+                     size_t t);
 
 /* The interiors (fill.c): choose each triangle's inner level within the
  * budget left, then write the triangles of every one; false when out of

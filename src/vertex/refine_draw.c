@@ -17,6 +17,11 @@ enum { GATHER_CHUNK = 1024 };
 /* The screen-space floor: no refined piece shorter than this, in pixels,
  * after projection with litgl's matrices and the backend's viewport. */
 #define LGL_REFINE_MIN_PIXELS 0.5
+/* Edges and triangles shorter than this are refined at the pixel centres
+ * they cover (src/refine/samples.c) instead of halved: the teapots' 2-4
+ * pixel triangles missed the per-pixel answer by up to 73 levels at the
+ * half-pixel floor. */
+#define LGL_REFINE_SAMPLE_PIXELS 4.0
 
 static bool parse_positive(const char *name, const char *v, bool zero_ok, float *out)
 {
@@ -248,6 +253,7 @@ static void refine_params(lgl_context *c, const lgl_emit_call *e, lgl_refine_par
         p->viewport[k] = vp[k];
     p->tolerance = c->tolerance;
     p->min_pixels = LGL_REFINE_MIN_PIXELS;
+    p->sample_pixels = LGL_REFINE_SAMPLE_PIXELS;
     double budget = (double)c->refine_budget * (double)e->count;
     p->max_new = budget < (double)(UINT32_MAX / 4) ? (size_t)budget : UINT32_MAX / 4;
 }
@@ -314,8 +320,12 @@ static void emit_over_original_depth(lgl_context *c, const lgl_refine_mesh *m, c
      * a slope term, silhouette pixels of a sphere-4 were lost (18 of
      * 110 000); a large one lets the far side through at silhouettes and
      * clip edges (up to 57 of 7112 pixels at factor -1).  At -0.05 none was
-     * lost, and at most 5 of 6281 pixels showed the far side (test_adaptive). */
-    gl->PolygonOffset(-0.05f, -4);
+     * lost, and at most 5 of 6281 pixels showed the far side (test_adaptive);
+     * but the pixel-centre pieces of the teapots' handles are slivers steep
+     * enough that -0.05 let the handle's far side through (242 levels off
+     * the oracle), and -0.02 still did; at -0.01 neither the teapots, the
+     * bunny nor the spheres lose or leak a pixel against the oracle. */
+    gl->PolygonOffset(-0.01f, -4);
     emit_list(c, m, &m->pieces, im);
     gl->PolygonOffset(factor, units);
     gl->Disable(GL_POLYGON_OFFSET_FILL);

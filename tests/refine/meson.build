@@ -1,7 +1,6 @@
-# Adaptive shading against the per-pixel oracle (issue 11's bounds); the
-# scenes that take seconds (sphere-4, sphere-8).  conformance/run and
-# tests/refine/check_oracle.py by hand cover the teapots and the bunny.
-foreach scene : [['sphere', '4'], ['sphere', '8']]
+# Adaptive shading against the per-pixel oracle (issue 11's bounds), the
+# four scenes of the done-when (the teapots and the bunny take ~20 s each).
+foreach scene : [['sphere', '4'], ['sphere', '8'], ['teapots', '0'], ['bunny', '0']]
   test('adaptive-oracle-' + scene[0] + '-' + scene[1], python,
     args: [files('check_oracle.py'), litgl_conform, litgl_oracle, meson.current_build_dir(), scene[0], scene[1]],
     suite: 'refine', timeout: 300)

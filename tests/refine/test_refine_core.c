@@ -156,6 +156,107 @@ static void test_shared_edge(double tolerance, size_t budget, const char *what, 
     lgl_refine_work_free(w);
 }
 
+/* The per-pixel colour at a point: the lit colour with the normal
+ * interpolated and renormalized (the oracle's Phong shading), through
+ * src/light. */
+static void per_pixel(const lgl_plan *plan, const float *pos, const float *nrm, float *out)
+{
+    double l = sqrt((double)nrm[0] * nrm[0] + (double)nrm[1] * nrm[1] + (double)nrm[2] * nrm[2]);
+    float x = pos[0], y = pos[1], z = pos[2], w = pos[3];
+    float nx = (float)(nrm[0] / l), ny = (float)(nrm[1] / l), nz = (float)(nrm[2] / l);
+    lgl_vertex_batch in = {.count = 1, .x = &x, .y = &y, .z = &z, .w = &w, .nx = &nx, .ny = &ny, .nz = &nz};
+    lgl_lit_batch o = {.front = out};
+    lgl_light_batch(plan, &in, &o);
+}
+
+/* Triangles of a few pixels, their normals 60 degrees apart and the
+ * highlight between their vertices (the teapots' lid knobs): what reaches
+ * the screen is the colour at the pixel centres, so every pixel centre the
+ * two parents cover, drawn as the rasterizer would (the piece holding it,
+ * its vertices' lit colours interpolated), must be within the tolerance of
+ * the per-pixel colour there.  The shared edge runs along a row of pixel
+ * centres.  At the half-pixel floor alone it was 11.9 levels off. */
+static void test_pixel_centres(void)
+{
+    lgl_env env;
+    lgl_env_defaults(&env);
+    env.light[0].enabled = true; /* directional, infinite viewer: h = (0, 0, 1) */
+    env.material[0].specular[0] = env.material[0].specular[1] = env.material[0].specular[2] = 1;
+    env.material[0].shininess = 60;
+    lgl_plan plan;
+    lgl_plan_compile(&plan, &env, LGL_PRECISION_FLOAT);
+    /* identity matrices, a 1000x1000 viewport: window = (ndc + 1) * 500 */
+    lgl_refine_params p = {.tolerance = 2, .max_new = 100000, .viewport = {0, 0, 1000, 1000}, .min_pixels = 0.5,
+                           .sample_pixels = 4};
+    for (int i = 0; i < 16; i++)
+        p.mvp[i] = i % 5 == 0;
+    static const double win[4][2] = {{498.1, 500.5}, {501.3, 500.5}, {499.7, 502.9}, {499.7, 498.2}};
+    static const float nrm[4][3] = {{-0.5f, 0, 0.866f}, {0.5f, 0, 0.866f}, {0, 0.5f, 0.866f}, {0, -0.5f, 0.866f}};
+    lgl_refine_mesh m;
+    memset(&m, 0, sizeof m);
+    static const int width[3] = {4, 3, 4};
+    m.nchannels = 3;
+    memcpy(m.width, width, sizeof width);
+    lgl_refine_reserve(&m, 4);
+    for (size_t i = 0; i < 4; i++) {
+        float pos[4] = {(float)(win[i][0] / 500 - 1), (float)(win[i][1] / 500 - 1), 0, 1}, col[4] = {1, 1, 1, 1};
+        memcpy(m.data[0] + 4 * i, pos, sizeof pos);
+        memcpy(m.data[1] + 3 * i, nrm[i], sizeof nrm[i]);
+        memcpy(m.data[2] + 4 * i, col, sizeof col);
+        per_pixel(&plan, pos, nrm[i], m.lit[0] + 4 * i);
+    }
+    m.nverts = 4;
+    m.has_lit[0] = true;
+    unsigned tris[6] = {0, 1, 2, 1, 0, 3};
+    lgl_refine_work *w = NULL;
+    size_t added = lgl_refine(&w, &plan, &p, &m, tris, 2);
+    CHECK(added != (size_t)-1 && added > 0, "pixel centres: added %zu", added);
+    int centres = 0;
+    double worst = 0;
+    for (int y = 497; y <= 503; y++)
+        for (int x = 497; x <= 502; x++) {
+            double px = x + 0.5, py = y + 0.5;
+            const lgl_refine_tris *lists[2] = {&m.kept, &m.pieces};
+            for (int l = 0; l < 2; l++)
+                for (size_t t = 0; t < lists[l]->n; t++) {
+                    const unsigned *v = lists[l]->v + 3 * t;
+                    double X[3], Y[3];
+                    for (int k = 0; k < 3; k++)
+                        X[k] = (m.data[0][4 * v[k]] + 1.0) * 500, Y[k] = (m.data[0][4 * v[k] + 1] + 1.0) * 500;
+                    double d = (X[1] - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[1] - Y[0]);
+                    double b1 = ((px - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (py - Y[0])) / d;
+                    double b2 = ((X[1] - X[0]) * (py - Y[0]) - (px - X[0]) * (Y[1] - Y[0])) / d, b0 = 1 - b1 - b2;
+                    if (!(d != 0 && b0 >= -1e-9 && b1 >= -1e-9 && b2 >= -1e-9))
+                        continue;
+                    float pos[4] = {(float)(px / 500 - 1), (float)(py / 500 - 1), 0, 1}, n[3], want[4];
+                    for (int k = 0; k < 3; k++) /* the parents' normal there, the per-pixel answer */
+                        n[k] = 0;
+                    const unsigned *par = py >= 500.5 ? tris : tris + 3;
+                    double P[3][2] = {{win[par[0]][0], win[par[0]][1]}, {win[par[1]][0], win[par[1]][1]},
+                                      {win[par[2]][0], win[par[2]][1]}};
+                    double dp = (P[1][0] - P[0][0]) * (P[2][1] - P[0][1]) - (P[2][0] - P[0][0]) * (P[1][1] - P[0][1]);
+                    double q1 = ((px - P[0][0]) * (P[2][1] - P[0][1]) - (P[2][0] - P[0][0]) * (py - P[0][1])) / dp;
+                    double q2 = ((P[1][0] - P[0][0]) * (py - P[0][1]) - (px - P[0][0]) * (P[1][1] - P[0][1])) / dp;
+                    double q[3] = {1 - q1 - q2, q1, q2};
+                    for (int c = 0; c < 3; c++)
+                        for (int k = 0; k < 3; k++)
+                            n[k] += (float)(q[c] * nrm[par[c]][k]);
+                    per_pixel(&plan, pos, n, want);
+                    double got = b0 * m.lit[0][4 * v[0]] + b1 * m.lit[0][4 * v[1]] + b2 * m.lit[0][4 * v[2]];
+                    worst = fmax(worst, fabs(got - want[0]) * 255);
+                    centres++;
+                    l = 2; /* the first piece holding it, as a rasterizer takes one */
+                    break;
+                }
+        }
+    CHECK(centres >= 8, "pixel centres: only %d covered", centres);
+    CHECK(worst <= 2, "pixel centres: %d covered, the worst %.1f levels off the per-pixel colour (tolerance 2)",
+          centres, worst);
+    printf("pixel centres: %zu vertices added, %d pixel centres, the worst %.2f levels off\n", added, centres, worst);
+    lgl_refine_mesh_free(&m);
+    lgl_refine_work_free(w);
+}
+
 int main(void)
 {
     test_triangulate();
@@ -164,6 +265,7 @@ int main(void)
     test_shared_edge(2, 40, "highlight, budget 40", true);
     test_shared_edge(2, 0, "budget 0", false);
     test_shared_edge(2, 100000, "linear lighting", false);
+    test_pixel_centres();
     if (failures)
         fprintf(stderr, "%d failure(s)\n", failures);
     return failures != 0;

@@ -1,0 +1,436 @@
+/* Refinement at the pixel grid.  An edge or triangle a few pixels long
+ * reaches the screen only as its colour at the pixel centres it covers
+ * (the rasterizer samples there and nowhere else), and halving it down to
+ * a floor of half a pixel still leaves a sample between the new points:
+ * the teapots' lid knobs have sub-pixel edges whose highlight lies between
+ * their ends, 73 levels off the per-pixel answer with no split allowed.
+ * So below the sampling size the pixel centres themselves are tested too
+ * (after the halving), and where one is off by more than the threshold,
+ * every pixel centre of that edge or triangle becomes a vertex (a vertex
+ * at one changes the interpolation at the others): their colour is then
+ * the per-pixel colour exactly.
+ *
+ * A pixel centre within SAMPLE_MARGIN of an edge is the edge's: it goes on
+ * the edge, from the edge's own two vertices (in canonical order) and
+ * their window coordinates, so both triangles sharing the edge get the
+ * same point.  The others, strictly inside a triangle, are its own, and
+ * the triangle is then a fan about them (refine_fan_fill). */
+#include <math.h>
+#include <stdlib.h>
+
+#include "refine_internal.h"
+
+/* Pixels: a pixel centre nearer an edge than this is on it (the
+ * rasterizer's snapping and float rounding could otherwise put it on
+ * either side of a piece's edge); an end this near is its vertex. */
+#define SAMPLE_MARGIN (1.0 / 64)
+
+enum { STAGE_CHUNK = 1024, MAX_FAN = 256 };
+
+bool refine_small(const lgl_refine_params *p, double pixels)
+{
+    return p->sample_pixels > 0 && pixels < p->sample_pixels;
+}
+
+static const double *win_of(const lgl_refine_work *w, unsigned v)
+{
+    return w->win + 4 * (size_t)v;
+}
+
+/* The pixel-centre rows or columns [lo, hi] a span of window coordinates
+ * (widened by the margin) can hold. */
+static void centre_range(double a, double b, double c, int *lo, int *hi)
+{
+    double mn = fmin(a, fmin(b, c)), mx = fmax(a, fmax(b, c));
+    *lo = (int)floor(mn - 0.5 - SAMPLE_MARGIN);
+    *hi = (int)ceil(mx - 0.5 + SAMPLE_MARGIN);
+}
+
+/* The pixel centres on edge e (index ei), appended to w->cand from n. */
+static bool edge_candidates(lgl_refine_work *w, const lgl_refine_params *p, unsigned ei, size_t *n)
+{
+    const refine_edge *e = &w->edges[ei];
+    if (e->a == e->b || !refine_small(p, e->pixels))
+        return true;
+    const double *A = win_of(w, e->a), *B = win_of(w, e->b);
+    double dx = B[0] - A[0], dy = B[1] - A[1], len = hypot(dx, dy);
+    if (!(len > 2 * SAMPLE_MARGIN))
+        return true;
+    int x0, x1, y0, y1;
+    centre_range(A[0], B[0], B[0], &x0, &x1);
+    centre_range(A[1], B[1], B[1], &y0, &y1);
+    for (int y = y0; y <= y1; y++)
+        for (int x = x0; x <= x1; x++) {
+            double cx = x + 0.5 - A[0], cy = y + 0.5 - A[1];
+            double along = (cx * dx + cy * dy) / len, off = fabs(cx * dy - cy * dx) / len;
+            if (off >= SAMPLE_MARGIN || along < SAMPLE_MARGIN || along > len - SAMPLE_MARGIN)
+                continue;
+            double ts = along / len; /* in the window; in object space: */
+            double t = ts / B[3] / ((1 - ts) / A[3] + ts / B[3]);
+            if (!(t > 0 && t < 1))
+                continue;
+            if (!refine_grow((void **)&w->cand, &w->cand_cap, *n + 1, sizeof *w->cand))
+                return false;
+            w->cand[(*n)++] = (refine_sample){.owner = ei, .wt = {(float)(1 - t), (float)t, 0}, .t = t};
+        }
+    return true;
+}
+
+/* Light candidates [0, n) on the stage: w->cand's weights over the
+ * vertices `owner_vertices` gives for each. */
+typedef void (*owner_vertices_fn)(const lgl_refine_work *w, const void *ctx, unsigned owner, size_t *v);
+
+static bool stage_candidates(lgl_refine_work *w, const lgl_plan *plan, const lgl_refine_mesh *m, size_t from,
+                             size_t n, int nc, owner_vertices_fn fn, const void *ctx)
+{
+    lgl_refine_mesh *st = &w->stage;
+    st->nverts = 0;
+    if (!lgl_refine_reserve(st, n))
+        return false;
+    for (size_t i = 0; i < n; i++) {
+        size_t v[3];
+        fn(w, ctx, w->cand[from + i].owner, v);
+        lgl_refine_interpolate_lit(st, st->nverts++, m, v, w->cand[from + i].wt, nc);
+    }
+    refine_light(w, plan, st, 0, n);
+    return true;
+}
+
+static void edge_vertices(const lgl_refine_work *w, const void *ctx, unsigned owner, size_t *v)
+{
+    (void)ctx;
+    v[0] = w->edges[owner].a;
+    v[1] = w->edges[owner].b;
+}
+
+static void triangle_vertices(const lgl_refine_work *w, const void *ctx, unsigned owner, size_t *v)
+{
+    (void)w;
+    const unsigned *tris = ctx;
+    for (int k = 0; k < 3; k++)
+        v[k] = tris[3 * (size_t)owner + (size_t)k];
+}
+
+/* How the candidates of one kind are kept: their owner's vertices, and
+ * what a kept one records. */
+typedef struct sample_kind {
+    int nc;
+    owner_vertices_fn vertices;
+    const void *ctx;
+    /* an owner refined already (a triangle with points on its sides) */
+    bool (*refined)(const lgl_refine_work *w, unsigned owner);
+    bool (*record)(lgl_refine_work *w, const refine_sample *c, unsigned vertex);
+} sample_kind;
+
+/* Candidates [i, j) of one owner, lit on the stage: all kept when one is
+ * off by more than the threshold (or the owner is refined anyway), since
+ * a vertex at one pixel centre changes the interpolation at the others;
+ * so they are made exact too.  Within *budget. */
+static bool keep_group(lgl_refine_work *w, const lgl_refine_params *p, lgl_refine_mesh *m, size_t i, size_t j,
+                       const sample_kind *k, size_t *budget)
+{
+    const refine_sample *c = &w->cand[i];
+    size_t v[3];
+    k->vertices(w, k->ctx, c->owner, v);
+    unsigned vi[3] = {(unsigned)v[0], (unsigned)v[1], k->nc == 3 ? (unsigned)v[2] : 0};
+    bool off = k->refined && k->refined(w, c->owner);
+    for (size_t s = i; s < j && !off; s++)
+        off = refine_error(&w->stage, s, m, vi, w->cand[s].wt, k->nc) > lgl_refine_threshold(p);
+    if (!off || j - i > *budget)
+        return true;
+    for (size_t s = i; s < j; s++) {
+        if (!refine_append(m, &w->stage, s))
+            return false;
+        if (m->nchannels > 3)
+            lgl_refine_interpolate(m, m->nverts - 1, m, v, w->cand[s].wt, k->nc);
+        if (!k->record(w, &w->cand[s], (unsigned)(m->nverts - 1)))
+            return false;
+    }
+    *budget -= j - i;
+    return true;
+}
+
+static bool keep_groups(lgl_refine_work *w, const lgl_refine_params *p, lgl_refine_mesh *m, size_t n,
+                        const sample_kind *k, size_t *budget)
+{
+    for (size_t i = 0, j; i < n; i = j) {
+        for (j = i + 1; j < n && w->cand[j].owner == w->cand[i].owner; j++)
+            ;
+        if (!keep_group(w, p, m, i, j, k, budget))
+            return false;
+    }
+    return true;
+}
+
+static bool record_edge_point(lgl_refine_work *w, const refine_sample *c, unsigned vertex)
+{
+    if (!refine_grow((void **)&w->pts, &w->pts_cap, w->npts + 1, sizeof *w->pts))
+        return false;
+    w->pts[w->npts++] = (refine_point){.t = c->t, .vertex = vertex, .edge = c->owner};
+    return true;
+}
+
+bool refine_sample_edges(lgl_refine_work *w, const lgl_plan *plan, const lgl_refine_params *p, lgl_refine_mesh *m,
+                         size_t *budget)
+{
+    if (p->sample_pixels <= 0)
+        return true;
+    const sample_kind kind = {.nc = 2, .vertices = edge_vertices, .record = record_edge_point};
+    for (size_t e0 = 0; e0 < w->nedges && *budget > 0;) {
+        size_t n = 0;
+        for (; e0 < w->nedges && n < STAGE_CHUNK; e0++)
+            if (!edge_candidates(w, p, (unsigned)e0, &n))
+                return false;
+        if (!stage_candidates(w, plan, m, 0, n, 2, edge_vertices, NULL) || !keep_groups(w, p, m, n, &kind, budget))
+            return false;
+    }
+    return true;
+}
+
+static double largest_side(const lgl_refine_work *w, size_t t)
+{
+    double px = 0;
+    for (int k = 0; k < 3; k++)
+        px = fmax(px, w->edges[w->tri_edge[3 * t + (size_t)k]].pixels);
+    return px;
+}
+
+/* The pixel centres strictly inside triangle t (farther than the margin
+ * from each side), appended to w->cand from n. */
+static bool triangle_candidates(lgl_refine_work *w, const lgl_refine_params *p, const unsigned *c, size_t t,
+                                size_t *n)
+{
+    if (c[0] == c[1] || c[1] == c[2] || c[2] == c[0] || !refine_small(p, largest_side(w, t)))
+        return true;
+    const double *A = win_of(w, c[0]), *B = win_of(w, c[1]), *C = win_of(w, c[2]);
+    double d = (B[0] - A[0]) * (C[1] - A[1]) - (C[0] - A[0]) * (B[1] - A[1]);
+    if (!(fabs(d) > 1e-12))
+        return true;
+    double side[3] = {hypot(C[0] - B[0], C[1] - B[1]), hypot(C[0] - A[0], C[1] - A[1]),
+                      hypot(B[0] - A[0], B[1] - A[1])}; /* opposite corner k */
+    int x0, x1, y0, y1;
+    centre_range(A[0], B[0], C[0], &x0, &x1);
+    centre_range(A[1], B[1], C[1], &y0, &y1);
+    for (int y = y0; y <= y1; y++)
+        for (int x = x0; x <= x1; x++) {
+            double px = x + 0.5 - A[0], py = y + 0.5 - A[1];
+            double l[3];
+            l[1] = (px * (C[1] - A[1]) - (C[0] - A[0]) * py) / d;
+            l[2] = ((B[0] - A[0]) * py - px * (B[1] - A[1])) / d;
+            l[0] = 1 - l[1] - l[2];
+            bool inside = true;
+            for (int k = 0; k < 3; k++) /* l[k] |d| / side[k]: the distance to side k */
+                inside = inside && l[k] * fabs(d) >= SAMPLE_MARGIN * side[k];
+            if (!inside)
+                continue;
+            double q[3], sum = 0;
+            const double *win[3] = {A, B, C};
+            for (int k = 0; k < 3; k++)
+                sum += q[k] = l[k] / win[k][3];
+            if (!refine_grow((void **)&w->cand, &w->cand_cap, *n + 1, sizeof *w->cand))
+                return false;
+            w->cand[(*n)++] = (refine_sample){
+                .owner = (unsigned)t, .wt = {(float)(q[0] / sum), (float)(q[1] / sum), (float)(q[2] / sum)}};
+        }
+    return true;
+}
+
+static bool sides_split(const lgl_refine_work *w, unsigned t)
+{
+    for (int k = 0; k < 3; k++)
+        if (w->edges[w->tri_edge[3 * (size_t)t + (size_t)k]].npts)
+            return true;
+    return false;
+}
+
+static bool record_inner_point(lgl_refine_work *w, const refine_sample *c, unsigned vertex)
+{
+    if (!refine_grow((void **)&w->inner, &w->inner_cap, w->ninner + 1, sizeof *w->inner))
+        return false;
+    w->inner[w->ninner++] = (refine_inner){.tri = c->owner, .vertex = vertex};
+    w->level[c->owner] = 0;
+    return true;
+}
+
+bool refine_sample_interiors(lgl_refine_work *w, const lgl_plan *plan, const lgl_refine_params *p,
+                             lgl_refine_mesh *m, const unsigned *tris, size_t ntris, size_t budget, size_t *used)
+{
+    *used = 0;
+    w->ninner = 0;
+    if (p->sample_pixels <= 0)
+        return true;
+    const sample_kind kind = {
+        .nc = 3, .vertices = triangle_vertices, .ctx = tris, .refined = sides_split, .record = record_inner_point};
+    size_t left = budget;
+    for (size_t t0 = 0; t0 < ntris && left > 0;) {
+        size_t n = 0;
+        for (; t0 < ntris && n < STAGE_CHUNK; t0++)
+            if (!triangle_candidates(w, p, tris + 3 * t0, t0, &n))
+                return false;
+        if (!stage_candidates(w, plan, m, 0, n, 3, triangle_vertices, tris) || !keep_groups(w, p, m, n, &kind, &left))
+            return false;
+    }
+    *used = budget - left;
+    return true;
+}
+
+/* ---- the fan ------------------------------------------------------------ */
+
+typedef struct fan_point {
+    unsigned v;
+    double x, y;
+} fan_point;
+
+typedef struct fan {
+    fan_point tri[MAX_FAN][3];
+    int n;
+} fan;
+
+static double orient(const fan_point *a, const fan_point *b, const fan_point *c)
+{
+    return (b->x - a->x) * (c->y - a->y) - (c->x - a->x) * (b->y - a->y);
+}
+
+static bool fan_push(fan *f, fan_point a, fan_point b, fan_point c)
+{
+    if (f->n == MAX_FAN)
+        return false;
+    f->tri[f->n][0] = a, f->tri[f->n][1] = b, f->tri[f->n][2] = c;
+    f->n++;
+    return true;
+}
+
+/* The distances of q from piece t's three sides, positive inside. */
+static void side_distances(const fan_point *t, const fan_point *q, double sign, double *d)
+{
+    for (int k = 0; k < 3; k++) {
+        const fan_point *a = &t[k], *b = &t[(k + 1) % 3];
+        double len = hypot(b->x - a->x, b->y - a->y);
+        d[k] = len > 0 ? sign * orient(a, b, q) / len : -1;
+    }
+}
+
+/* The piece other than `not` with side b -> a; -1 when none. */
+static int piece_across(const fan *f, int not, unsigned a, unsigned b, int *side)
+{
+    for (int i = 0; i < f->n; i++)
+        for (int k = 0; k < 3 && i != not; k++)
+            if (f->tri[i][k].v == b && f->tri[i][(k + 1) % 3].v == a) {
+                *side = k;
+                return i;
+            }
+    return -1;
+}
+
+/* Piece i's side k split at q: (a, b, c) becomes (a, q, c) and (q, b, c). */
+static void split_side(fan *f, int i, int k, fan_point q)
+{
+    fan_point a = f->tri[i][k], b = f->tri[i][(k + 1) % 3], c = f->tri[i][(k + 2) % 3];
+    f->tri[i][0] = a, f->tri[i][1] = q, f->tri[i][2] = c;
+    fan_push(f, q, b, c);
+}
+
+/* q into the piece holding it farther than the margin from each side, as
+ * three pieces of the same winding; or, when it is that near one inner
+ * side only (pixel centres in a row with the fan's centre), onto that
+ * side, splitting the two pieces along it.  False when neither applies
+ * (near a vertex, or no room): the point is then left out. */
+static bool fan_insert(fan *f, fan_point q, double sign)
+{
+    if (f->n + 2 > MAX_FAN)
+        return false;
+    for (int i = 0; i < f->n; i++) {
+        double d[3];
+        side_distances(f->tri[i], &q, sign, d);
+        if (d[0] >= SAMPLE_MARGIN && d[1] >= SAMPLE_MARGIN && d[2] >= SAMPLE_MARGIN) {
+            fan_point *t = f->tri[i];
+            fan_point a = t[0], b = t[1], c = t[2];
+            t[2] = q;
+            fan_push(f, b, c, q);
+            fan_push(f, c, a, q);
+            return true;
+        }
+    }
+    for (int i = 0; i < f->n; i++) {
+        double d[3];
+        side_distances(f->tri[i], &q, sign, d);
+        int near = -1, count = 0;
+        for (int k = 0; k < 3; k++) {
+            if (d[k] < -SAMPLE_MARGIN)
+                count = 9;
+            else if (d[k] < SAMPLE_MARGIN)
+                near = k, count++;
+        }
+        if (count != 1)
+            continue;
+        int k2, j = piece_across(f, i, f->tri[i][near].v, f->tri[i][(near + 1) % 3].v, &k2);
+        if (j < 0) /* a side of the parent: interior points are not that near one */
+            return false;
+        split_side(f, i, near, q);
+        split_side(f, j, k2, q);
+        return true;
+    }
+    return false;
+}
+
+static fan_point fan_point_of(const lgl_refine_params *p, const lgl_refine_mesh *m, unsigned v)
+{
+    double o[3];
+    refine_project(p, m->data[LGL_REFINE_POS] + 4 * (size_t)v, o);
+    return (fan_point){.v = v, .x = o[0], .y = o[1]};
+}
+
+/* The boundary of triangle t in its own order: each corner, then its
+ * side's points from that corner on. */
+static int boundary(const lgl_refine_work *w, const lgl_refine_params *p, const lgl_refine_mesh *m,
+                    const unsigned *corner, size_t t, fan_point *out, int room)
+{
+    int n = 0;
+    for (int side = 0; side < 3; side++) {
+        const refine_edge *e = &w->edges[w->tri_edge[3 * t + (size_t)side]];
+        bool forward = e->a == corner[side];
+        if (n + 1 + (int)e->npts > room)
+            return -1;
+        out[n++] = fan_point_of(p, m, corner[side]);
+        for (size_t i = 0; i < e->npts; i++)
+            out[n++] = fan_point_of(p, m, w->sorted[e->first + (forward ? i : e->npts - 1 - i)].vertex);
+    }
+    return n;
+}
+
+bool refine_fan_fill(lgl_refine_work *w, const lgl_refine_params *p, lgl_refine_mesh *m, const unsigned *corner,
+                     size_t t)
+{
+    static _Thread_local fan f;
+    fan_point ring[MAX_FAN];
+    int nb = boundary(w, p, m, corner, t, ring, MAX_FAN);
+    /* the triangle's interior points: contiguous in w->inner, found by
+     * bisection (they were kept in triangle order) */
+    size_t lo = 0, hi = w->ninner;
+    while (lo < hi) {
+        size_t mid = (lo + hi) / 2;
+        if (w->inner[mid].tri < t)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    if (nb < 3 || lo == w->ninner || w->inner[lo].tri != t) /* not made so (level 0 has both) */
+        return refine_push_triangle(&m->pieces, corner[0], corner[1], corner[2]);
+    fan_point c0 = fan_point_of(p, m, corner[0]), c1 = fan_point_of(p, m, corner[1]),
+              c2 = fan_point_of(p, m, corner[2]);
+    double sign = orient(&c0, &c1, &c2) > 0 ? 1 : -1;
+    fan_point centre = fan_point_of(p, m, w->inner[lo].vertex);
+    f.n = 0;
+    for (int i = 0; i < nb; i++)
+        fan_push(&f, centre, ring[i], ring[(i + 1) % nb]);
+    for (size_t i = lo + 1; i < w->ninner && w->inner[i].tri == t; i++)
+        fan_insert(&f, fan_point_of(p, m, w->inner[i].vertex), sign); /* a point no piece holds stays unused */
+    for (int i = 0; i < f.n; i++) {
+        const fan_point *q = f.tri[i];
+        if (orient(&q[0], &q[1], &q[2]) == 0)
+            continue;
+        if (!refine_push_triangle(&m->pieces, q[0].v, q[1].v, q[2].v))
+            return false;
+    }
+    return true;
+}
