@@ -19,6 +19,7 @@ litgl_sources = files(
   'context/osmesa.c',
   'dlist/compsize.c',
   'dlist/dlist.c',
+  'dlist/dlist_block.c',
   'dlist/record_arrays.c',
   'dlist/record_generic.c',
   'state/arrays.c',

@@ -6,6 +6,7 @@
 #include "api.h"
 #include "backend.h"
 #include "dlist.h"
+#include "dlist_block.h"
 
 /* ---- spaces of names ---- */
 
@@ -22,6 +23,7 @@ static lgl_dl_space *space_new(void)
 static void list_unref(lgl_dlist *l)
 {
     if (l && __atomic_sub_fetch(&l->refs, 1, __ATOMIC_ACQ_REL) == 0) {
+        lgl_dl_blocks_free(l->blocks);
         free(l->data);
         free(l);
     }
@@ -148,9 +150,15 @@ static size_t next_record(const lgl_dlist *l, size_t at)
 
 static void replay(lgl_context *c, lgl_dlist *l)
 {
+    size_t block = 0;
     for (size_t at = 0; at < l->size; at = next_record(l, at)) {
         uint32_t head[2];
         memcpy(head, l->data + at, sizeof head);
+        lgl_dl_block *b = head[0] == LGL_GL_Begin ? lgl_dl_block_at(l->blocks, &block, at) : NULL;
+        if (b && lgl_dl_block_run(c, l, b)) {
+            at = lgl_dl_block_last(b); /* its glEnd record: the loop steps past it */
+            continue;
+        }
         if (head[0] == LGL_DL_DRAW_BEGIN && c->st.in_begin) {
             /* An array draw between the program's glBegin and glEnd. */
             lgl_state_error(&c->st, GL_INVALID_OPERATION);
@@ -254,6 +262,7 @@ void lgl_h_glEndList(void)
     }
     lgl_dl_space *s = c->dl.space;
     lgl_dlist *l = c->dl.building, *old = NULL;
+    lgl_dl_blocks_scan(l);
     c->dl.building = NULL;
     c->dl.compiling = false;
     c->dl.execute = false;

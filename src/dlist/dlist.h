@@ -22,6 +22,7 @@ typedef struct lgl_dlist {
     unsigned char *data;
     size_t size, cap;
     int refs; /* one for the name, one per replay in progress */
+    struct lgl_dl_blocks *blocks; /* its glBegin/glEnd blocks (dlist_block.c) */
 } lgl_dlist;
 
 typedef struct lgl_dl_name {

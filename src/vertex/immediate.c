@@ -247,6 +247,41 @@ void lgl_vertex_end(lgl_context *c)
     }
 }
 
+/* Rows [from, n) of a block's attribute, the rows before it the current
+ * value. */
+static void fill_rows(float *dst, const float *src, const float *current, size_t from, size_t n, size_t width)
+{
+    if (from > n)
+        from = n;
+    for (size_t i = 0; i < from; i++)
+        memcpy(dst + width * i, current, width * sizeof(float));
+    memcpy(dst + width * from, src + width * from, (n - from) * width * sizeof(float));
+}
+
+void lgl_vertex_replay_block(lgl_context *c, const lgl_vertex_block *b)
+{
+    lgl_immediate *im = &c->imm;
+    lgl_state *s = &c->st;
+    lgl_vertex_begin(c, b->mode);
+    size_t n = b->count;
+    if (!reserve(im, n)) {
+        lgl_state_error(s, GL_OUT_OF_MEMORY);
+    } else {
+        memcpy(im->pos, b->pos, n * 4 * sizeof(float));
+        fill_rows(im->nrm, b->nrm, s->normal, b->from[0], n, 3);
+        fill_rows(im->col, b->col, s->color, b->from[1], n, 4);
+        fill_rows(im->tex, b->tex, s->texcoord[0], b->from[2], n, 4);
+        im->count = n;
+    }
+    if (b->set[0])
+        memcpy(s->normal, b->normal, sizeof b->normal);
+    if (b->set[1])
+        memcpy(s->color, b->color, sizeof b->color);
+    if (b->set[2])
+        memcpy(s->texcoord[0], b->texcoord, sizeof b->texcoord);
+    lgl_vertex_end(c);
+}
+
 void lgl_vertex_array_element(lgl_context *c, GLint i)
 {
     lgl_state *s = &c->st;

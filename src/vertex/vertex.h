@@ -135,6 +135,23 @@ void lgl_vertex_fog_coord(struct lgl_context *c, float f);
 void lgl_vertex_edge_flag(struct lgl_context *c, GLboolean flag);
 void lgl_vertex_secondary_color(struct lgl_context *c, const float v[3]);
 void lgl_vertex_end(struct lgl_context *c);
+/* A display list's glBegin/glEnd block of plain attributes, kept ready
+ * (src/dlist/dlist_block.c): count vertices of 4 position, 3 normal, 4
+ * colour and 4 texcoord floats.  Vertices before from[k] (k: normal,
+ * colour, texcoord) take that attribute's current value; where set[k],
+ * the block leaves it current as normal, color, texcoord. */
+enum { LGL_VERTEX_BLOCK_MAX = 4096 };
+typedef struct lgl_vertex_block {
+    GLenum mode;
+    size_t count;
+    const float *pos, *nrm, *col, *tex;
+    size_t from[3];
+    bool set[3];
+    float normal[3], color[4], texcoord[4];
+} lgl_vertex_block;
+/* glBegin(b->mode), the block's vertices and glEnd, lit: the caller has
+ * checked that litgl lights and that no glBegin is open. */
+void lgl_vertex_replay_block(struct lgl_context *c, const lgl_vertex_block *b);
 /* glArrayElement: the enabled arrays' element i becomes the current
  * attributes, then the vertex (OpenGL 2.1, 2.8). */
 void lgl_vertex_array_element(struct lgl_context *c, GLint i);
