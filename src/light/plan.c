@@ -385,18 +385,25 @@ static bool same(const double *a, const double *b, size_t n)
     return memcmp(a, b, n * sizeof(double)) == 0;
 }
 
+/* A light's numbers, ambient to attenuation, are 24 contiguous doubles
+ * (checked below); a light disabled in both is not compiled (lgl_plan_compile
+ * skips it), so its numbers cannot change the plan. */
+enum { LIGHT_NUMBERS = 24 };
+_Static_assert(offsetof(lgl_light_params, attenuation) + 3 * sizeof(double) ==
+                   offsetof(lgl_light_params, ambient) + LIGHT_NUMBERS * sizeof(double),
+               "lgl_light_params' numbers are not contiguous from ambient to attenuation");
+
 static bool same_light(const lgl_light_params *a, const lgl_light_params *b)
 {
-    return a->enabled == b->enabled && same(a->ambient, b->ambient, 4) && same(a->diffuse, b->diffuse, 4) &&
-           same(a->specular, b->specular, 4) && same(a->position, b->position, 4) &&
-           same(a->spot_direction, b->spot_direction, 3) && same(&a->spot_exponent, &b->spot_exponent, 1) &&
-           same(&a->spot_cutoff, &b->spot_cutoff, 1) && same(a->attenuation, b->attenuation, 3);
+    if (a->enabled != b->enabled)
+        return false;
+    return !a->enabled || same(a->ambient, b->ambient, LIGHT_NUMBERS);
 }
 
 static bool same_material(const lgl_material_params *a, const lgl_material_params *b)
 {
-    return same(a->emission, b->emission, 4) && same(a->ambient, b->ambient, 4) && same(a->diffuse, b->diffuse, 4) &&
-           same(a->specular, b->specular, 4) && same(&a->shininess, &b->shininess, 1);
+    /* all 17 doubles of it (the size check below) */
+    return same(a->emission, b->emission, sizeof *a / sizeof(double));
 }
 
 /* Everything but the modelview and the materials: what, changed, compiles

@@ -166,7 +166,8 @@ static void draw_range(lgl_context *c, lgl_emit_call *e, const lgl_lit_source *s
     bool two_pass = out.back && e->mode >= GL_TRIANGLES && !c->st.cull_face;
     bool overlap = npieces >= 2 && !two_pass;
     if (!overlap || !lgl_draw_overlapped(c, e, src, first, &out, pieces, npieces)) {
-        lgl_light_range(c, src, first, count, &out);
+        /* the plan is current (lgl_scratch_outputs): not compared again */
+        lgl_light_range_soa(c, src, first, count, &out, c->scratch.soa);
         lgl_vertex_emit(c, e);
     }
     atomic_fetch_add(&lgl_statistics.lit_draws, 1);
