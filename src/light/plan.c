@@ -172,26 +172,29 @@ static unsigned cm_bit(int term)
                                       : LGL_CMP_SPECULAR;
 }
 
-/* Light x material products, and whether any term can be non-zero. */
+/* Light x material products, and whether any term can be non-zero.  The
+ * products of both faces are kept (plan_fast_path reads them all); only
+ * the faces lit count towards `any` and the specular bits. */
 static bool compile_light_colours(const lgl_env *env, const lgl_light_params *l,
                                   const struct lgl_plan_real_d *p, struct lgl_plan_light_d *pl)
 {
     bool any = false;
     int faces = env->two_side ? 2 : 1;
     for (int term = 0; term < 3; term++) {
+        const double *light = light_colour(l, term);
+        double lc[3];
         for (int c = 0; c < 3; c++)
-            pl->colour[term][c] = lgl_finite_or_zero(light_colour(l, term)[c]);
+            pl->colour[term][c] = lc[c] = lgl_finite_or_zero(light[c]);
+        bool light_nonzero = lc[0] != 0.0 || lc[1] != 0.0 || lc[2] != 0.0;
         for (int face = 0; face < 2; face++) {
-            bool replaced = (p->face[face].cm & cm_bit(term)) != 0;
-            bool nonzero = false;
-            for (int c = 0; c < 3; c++) {
-                double lc = lgl_finite_or_zero(light_colour(l, term)[c]);
-                double mc = lgl_finite_or_zero(material_colour(&env->material[face], term)[c]);
-                pl->product[face][term][c] = lc * mc;
-                nonzero = nonzero || (replaced ? lc != 0.0 : lc * mc != 0.0);
-            }
+            const double *material = material_colour(&env->material[face], term);
+            double *product = pl->product[face][term];
+            for (int c = 0; c < 3; c++)
+                product[c] = lc[c] * lgl_finite_or_zero(material[c]);
             if (face >= faces)
                 continue;
+            bool replaced = (p->face[face].cm & cm_bit(term)) != 0;
+            bool nonzero = replaced ? light_nonzero : product[0] != 0.0 || product[1] != 0.0 || product[2] != 0.0;
             any = any || nonzero;
             bool specular_ok = isfinite(env->material[face].shininess);
             if (term == LGL_TERM_SPECULAR && nonzero && specular_ok)
@@ -260,13 +263,20 @@ static double max_abs(const double *v, int n)
     return m;
 }
 
+/* fmax(m, x) for m never NaN, as a comparison (a NaN x is skipped, as
+ * fmax skips it). */
+static double max_of(double m, double x)
+{
+    return x > m ? x : m;
+}
+
 static bool plan_fast_path(const struct lgl_plan_private *p)
 {
     const struct lgl_plan_real_d *d = &p->d;
     double coefficient = 0.0;
     for (int face = 0; face < 2; face++)
         if (d->face[face].cm & LGL_CMP_AMBIENT)
-            coefficient = fmax(coefficient, FAST_COLOUR_BOUND * max_abs(d->scene_ambient, 3));
+            coefficient = max_of(coefficient, FAST_COLOUR_BOUND * max_abs(d->scene_ambient, 3));
     for (int i = 0; i < p->light_count; i++) {
         const struct lgl_plan_light_d *pl = &d->light[i];
         double att = 1.0;
@@ -275,8 +285,8 @@ static bool plan_fast_path(const struct lgl_plan_private *p)
                 return false; /* att may be +Inf: saturation needs the clamp */
             att = 1.0 / pl->k[0];
         }
-        double k = fmax(max_abs(&pl->product[0][0][0], 18), FAST_COLOUR_BOUND * max_abs(&pl->colour[0][0], 9));
-        coefficient = fmax(coefficient, att * k);
+        double k = max_of(max_abs(&pl->product[0][0][0], 18), FAST_COLOUR_BOUND * max_abs(&pl->colour[0][0], 9));
+        coefficient = max_of(coefficient, att * k);
     }
     return 1.3 * coefficient <= LGL_LIGHT_BIG / 64.0;
 }
