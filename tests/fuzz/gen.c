@@ -496,19 +496,29 @@ static double position(fz_gen *g)
     return fz_chance(g, 97) ? fz_range(g, -1.5, 1.5) : fz_range(g, -1e4, 1e4);
 }
 
+void fz_gen_vertex(fz_gen *g)
+{
+    static const int ops[] = {OP_VERTEX2F, OP_VERTEX3F, OP_VERTEX3F, OP_VERTEX3F, OP_VERTEX4F, OP_VERTEX3D,
+                              OP_VERTEX2I, OP_VERTEX3S};
+    fz_call *c = fz_push(g, ops[fz_below(g, 8)]);
+    for (int j = 0; j < 3; j++) {
+        c->f[j] = position(g);
+        c->i[j] = fz_below(g, 5) - 2;
+    }
+    c->f[3] = fz_range(g, 0.5, 2); /* w > 0: a negative or zero w is lit differently by design */
+}
+
+bool fz_is_vertex(int op)
+{
+    return op >= OP_VERTEX2F && op <= OP_VERTEX3S;
+}
+
 void fz_gen_attribute(fz_gen *g)
 {
     fz_call *c;
     int k = fz_below(g, 30);
     if (k < 12) {
-        static const int ops[] = {OP_VERTEX2F, OP_VERTEX3F, OP_VERTEX3F, OP_VERTEX3F, OP_VERTEX4F, OP_VERTEX3D,
-                                  OP_VERTEX2I, OP_VERTEX3S};
-        c = fz_push(g, ops[fz_below(g, 8)]);
-        for (int j = 0; j < 3; j++) {
-            c->f[j] = position(g);
-            c->i[j] = fz_below(g, 5) - 2;
-        }
-        c->f[3] = fz_range(g, 0.5, 2); /* w > 0: a negative or zero w is lit differently by design */
+        fz_gen_vertex(g);
         return;
     }
     if (k < 17) {

@@ -74,6 +74,25 @@ static void gen_misplaced(fz_gen *g)
     }
 }
 
+/* Whether `vertices` vertices leave a primitive of the mode unfinished
+ * (Mesa's list compiler then carries some over when the vertex format
+ * grows); any mode GL rejects counts as unfinished. */
+static bool mid_primitive(GLenum mode, int vertices)
+{
+    switch (mode) {
+    case GL_POINTS:
+        return false;
+    case GL_LINES:
+        return vertices % 2 != 0;
+    case GL_TRIANGLES:
+        return vertices % 3 != 0;
+    case GL_QUADS:
+        return vertices % 4 != 0;
+    default:
+        return vertices > 0;
+    }
+}
+
 /* glBegin, at most 40 vertices and attributes (a glBegin/glEnd without
  * bound is excluded: issue 13 item 1, immediate mode buffers the whole
  * primitive, fixed on branch i13-fix), glEnd. */
@@ -83,6 +102,7 @@ static void gen_begin_block(fz_gen *g)
     c->i[0] = FZ_ENUM(g, prim_modes);
     g->maybe_begin = true;
     int n = fz_chance(g, 20) ? fz_below(g, 4) : fz_below(g, 41);
+    int vertices = 0;
     for (int k = 0; k < n; k++) {
         int r = fz_below(g, 100);
         if (g->maybe_list) {
@@ -91,6 +111,17 @@ static void gen_begin_block(fz_gen *g)
              * GL_COMPILE_AND_EXECUTE list, litgl raises
              * GL_INVALID_OPERATION (fuzz-run seeds 2 and 20, reported). */
             fz_gen_attribute(g);
+            fz_call *last = &g->s->call[g->s->n - 1];
+            if (!fz_is_vertex(last->op) && g->list_called && mid_primitive((GLenum)c->i[0], vertices)) {
+                /* Mesa 22.3.6 alone crashes in glEndList when a list call
+                 * was compiled earlier in the list and an attribute new to
+                 * the list's vertex format comes in the middle of a
+                 * primitive (found/mesa-crash-upgrade-after-calllist.c):
+                 * a vertex instead there. */
+                g->s->n--;
+                fz_gen_vertex(g);
+            }
+            vertices += fz_is_vertex(g->s->call[g->s->n - 1].op);
             continue;
         }
         if (r < 75)
@@ -176,6 +207,7 @@ static void gen_call_list(fz_gen *g)
     if (g->maybe_list) {
         if (g->body_calls++)
             return;
+        g->list_called = true;
     }
     if (fz_chance(g, 55)) {
         fz_call *c = fz_push(g, OP_CALLLIST);
@@ -255,7 +287,7 @@ static void gen_list_block(fz_gen *g)
     g->list_name = saved_name;
     fz_push(g, OP_ENDLIST);
     if (!g->maybe_begin && !g->in_list_body)
-        g->maybe_list = false;
+        g->maybe_list = g->list_called = false;
     if (valid)
         g->lists_exist = true;
 }
@@ -509,7 +541,7 @@ static void gen_stray(fz_gen *g)
         if (g->maybe_begin || g->in_list_body)
             break;
         fz_push(g, OP_ENDLIST);
-        g->maybe_list = false;
+        g->maybe_list = g->list_called = false;
         break;
     default:
         c = fz_push(g, OP_RENDERMODE);
@@ -556,7 +588,7 @@ void fz_gen_any(fz_gen *g)
     }
     if (g->maybe_list && !g->maybe_begin && !g->in_list_body && fz_chance(g, 10)) {
         fz_push(g, OP_ENDLIST);
-        g->maybe_list = false;
+        g->maybe_list = g->list_called = false;
         return;
     }
     int r = fz_below(g, 100);

@@ -40,6 +40,7 @@ typedef struct fz_gen {
     int list_name;            /* the name of that block's list */
     int body_calls;           /* list calls made in that body */
     bool in_feedback;         /* inside a feedback or selection block */
+    bool list_called;         /* a list call may have been compiled into the list being compiled */
 } fz_gen;
 
 uint64_t fz_rand(fz_gen *g);
@@ -64,6 +65,8 @@ void fz_gen_matrix(fz_gen *g);
 void fz_gen_other_matrix(fz_gen *g);
 void fz_gen_query(fz_gen *g);
 void fz_gen_attribute(fz_gen *g);
+void fz_gen_vertex(fz_gen *g);
+bool fz_is_vertex(int op);
 
 /* gen_arrays.c: arrays, draws, buffer objects */
 void fz_gen_pointer(fz_gen *g, int kind, bool tame);
