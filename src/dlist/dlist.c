@@ -527,6 +527,13 @@ static void save_current(lgl_context *c)
     int units = s->limits.max_texture_coords < 8 ? s->limits.max_texture_coords : 8;
     for (int u = 0; u < units; u++)
         memcpy(d->saved_texcoord[u], s->texcoord[u], sizeof d->saved_texcoord[u]);
+    /* The backend is outside any glBegin here (a draw inside one is
+     * refused before this), so it can be asked. */
+    d->saved_fog_coord = 0.0f;
+    if (c->gl.FogCoordf)
+        c->gl.GetFloatv(GL_CURRENT_FOG_COORD, &d->saved_fog_coord);
+    d->saved_edge_flag = GL_TRUE;
+    c->gl.GetBooleanv(GL_EDGE_FLAG, &d->saved_edge_flag);
 }
 
 static void restore_current(lgl_context *c)
@@ -538,6 +545,9 @@ static void restore_current(lgl_context *c)
     int units = c->st.limits.max_texture_coords < 8 ? c->st.limits.max_texture_coords : 8;
     for (int u = 0; u < units; u++)
         lgl_x_MultiTexCoord4fv(c, GL_TEXTURE0 + (GLenum)u, d->saved_texcoord[u]);
+    if (c->gl.FogCoordf)
+        lgl_x_FogCoordf(c, d->saved_fog_coord);
+    lgl_x_EdgeFlag(c, d->saved_edge_flag);
 }
 
 void lgl_dl_replay_special(lgl_context *c, unsigned command, const unsigned char *data)

@@ -54,6 +54,8 @@ typedef struct lgl_dl_state {
     /* The current attributes before a replayed array draw. */
     float saved_color[4], saved_normal[3], saved_secondary[4];
     float saved_texcoord[8][4];
+    float saved_fog_coord; /* these two are kept by the backend alone */
+    GLboolean saved_edge_flag;
 } lgl_dl_state;
 
 /* litglParameteri(LITGL_BYPASS) while a list is compiled: kept for

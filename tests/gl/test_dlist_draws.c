@@ -346,6 +346,52 @@ static void s_generic_attributes(dc_result *r)
     glDeleteBuffers(1, &bo);
 }
 
+/* The fog coordinate and the edge flag too: a list of glDrawArrays with
+ * fog-coordinate and edge-flag arrays leaves both as they were; then an
+ * unlit, fogged triangle of the current fog coordinate drawn in GL_LINE
+ * mode shows both. */
+static void s_fog_edge_after_arrays(dc_result *r)
+{
+    static const GLfloat v[3][2] = {{-1, -1}, {1, -1}, {-1, 1}};
+    static const GLfloat fog[3] = {0.9f, 0.9f, 0.9f};
+    static const GLboolean edge[3] = {GL_FALSE, GL_FALSE, GL_FALSE};
+    glFogCoordf(0.25f);
+    glEdgeFlag(GL_TRUE);
+    glVertexPointer(2, GL_FLOAT, 0, v);
+    glFogCoordPointer(GL_FLOAT, 0, fog);
+    glEdgeFlagPointer(0, edge);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_FOG_COORD_ARRAY);
+    glEnableClientState(GL_EDGE_FLAG_ARRAY);
+    glNewList(1, GL_COMPILE);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glEndList();
+    glDisableClientState(GL_FOG_COORD_ARRAY);
+    glDisableClientState(GL_EDGE_FLAG_ARRAY);
+    glCallList(1);
+    GLfloat f = -1;
+    glGetFloatv(GL_CURRENT_FOG_COORD, &f);
+    dc_put(r, "current fog coordinate", f);
+    GLboolean e = 7;
+    glGetBooleanv(GL_EDGE_FLAG, &e);
+    dc_put(r, "current edge flag", e);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glColor3f(1, 1, 1);
+    glFogi(GL_FOG_COORD_SRC, GL_FOG_COORD);
+    glFogi(GL_FOG_MODE, GL_LINEAR);
+    glFogf(GL_FOG_START, 0);
+    glFogf(GL_FOG_END, 1);
+    glEnable(GL_FOG);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glBegin(GL_TRIANGLES);
+    glVertex2f(-0.9f, -0.9f);
+    glVertex2f(0.9f, -0.9f);
+    glVertex2f(-0.9f, 0.9f);
+    glEnd();
+    dc_image(r, "fogged outline after the list");
+    dc_error(r, "error");
+}
+
 int main(int argc, char **argv)
 {
     dc_only = argc > 1 ? argv[1] : NULL;
@@ -357,5 +403,6 @@ int main(int argc, char **argv)
     bad += dc_compare("current attributes after a list of arrays", s_current_after_arrays);
     bad += dc_compare("generic attribute arrays", s_generic_attributes);
     bad += dc_compare("unlit quads", s_unlit_quads);
+    bad += dc_compare("fog coordinate and edge flag after a list of arrays", s_fog_edge_after_arrays);
     return bad ? 1 : 0;
 }
