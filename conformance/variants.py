@@ -35,12 +35,12 @@ for _kind, _tess in (("sphere", 4), ("sphere", 8), ("teapots", 14), ("bunny", 0)
                  (0.5, 99.0, 8), _kind != "teapots"))
 
 
-# Rows that miss their thresholds today, with why (issue 11 is open): the
-# refinement's silhouettes against the oracle's.
-KNOWN = {
-    "adaptive-bunny": "max 10 levels at 3 pixels (mean 0.365 and 99.93% within 2 are met): conformance/run --quick, 2026-12-17",
-    "adaptive-teapots": "97.88% within 2, max 73 (mean 0.391 is met): tests/refine/check_oracle.py, 2026-12-17; its 2-4 pixel triangles meet the half-pixel floor",
-}
+# Rows that miss their thresholds today, with why.  None: adaptive-bunny
+# (max 10) and adaptive-teapots (97.88% within 2, max 73) met them once
+# small edges and triangles were tested at their pixel centres
+# (src/refine/samples.c): 0.352 / 99.98% / 6 and 0.129 / 99.99% / 4,
+# tests/refine/check_oracle.py, 2026-12-17.
+KNOWN = {}
 
 
 def rows(quick):

@@ -4,21 +4,28 @@
  * the grid row parallel to it, a zipper that advances along both in order
  * makes triangles that never overlap, whatever the edge's points, so any
  * split of the edges is matched without a T-junction.  Level N comes from
- * the triangle's own samples (its centre and three points towards its
- * corners, against the interpolated corner colours), and is at least the
- * finest of its edges. */
+ * the triangle's own samples (its centre, three points towards its corners
+ * and three towards its sides' midpoints, against the interpolated corner
+ * colours), and is at least the finest of its edges.  Triangles under the
+ * sampling size are filled about their pixel centres instead (samples.c). */
 #include <math.h>
 #include <stdlib.h>
 
 #include "refine_internal.h"
 
-enum { SAMPLES = 4, CHUNK = 256, SMALL_PIXELS = 4 };
+enum { SAMPLES = 7, CHUNK = 256, SMALL_PIXELS = 4 };
 
 static const float sample_weights[SAMPLES][3] = {
     {1.0f / 3, 1.0f / 3, 1.0f / 3},
     {2.0f / 3, 1.0f / 6, 1.0f / 6},
     {1.0f / 6, 2.0f / 3, 1.0f / 6},
     {1.0f / 6, 1.0f / 6, 2.0f / 3},
+    /* towards the sides: with the four above alone, highlights between
+     * them on sphere-8's 60-pixel triangles stayed up to 9 levels off
+     * (orbit frames 17 and 47 of the wobble) */
+    {5.0f / 12, 5.0f / 12, 1.0f / 6},
+    {1.0f / 6, 5.0f / 12, 5.0f / 12},
+    {5.0f / 12, 1.0f / 6, 5.0f / 12},
 };
 
 static size_t inner_vertices(int n)
