@@ -264,7 +264,8 @@ static double edge_pixels(const lgl_refine_work *w, unsigned a, unsigned b)
     const double *pa = w->win + 4 * (size_t)a, *pb = w->win + 4 * (size_t)b;
     if (pa[2] == 0 || pb[2] == 0)
         return INFINITY; /* through or behind the eye: the cap bounds it */
-    return hypot(pa[0] - pb[0], pa[1] - pb[1]);
+    double dx = pa[0] - pb[0], dy = pa[1] - pb[1];
+    return sqrt(dx * dx + dy * dy); /* hypot's care for overflow costs, and window coordinates are bounded */
 }
 
 /* The edge of vertices a and b: found, or made. */

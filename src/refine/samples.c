@@ -25,11 +25,16 @@
  * either side of a piece's edge); an end this near is its vertex. */
 #define SAMPLE_MARGIN (1.0 / 64)
 
-enum { STAGE_CHUNK = 1024, MAX_FAN = 256 };
+enum { STAGE_CHUNK = 1024, SUSPECT_CHUNK = 256, MAX_FAN = 256 };
 
 bool refine_small(const lgl_refine_params *p, double pixels)
 {
     return p->sample_pixels > 0 && pixels < p->sample_pixels;
+}
+
+static double length(double dx, double dy)
+{
+    return sqrt(dx * dx + dy * dy);
 }
 
 static const double *win_of(const lgl_refine_work *w, unsigned v)
@@ -53,7 +58,7 @@ static bool edge_candidates(lgl_refine_work *w, const lgl_refine_params *p, unsi
     if (e->a == e->b || !refine_small(p, e->pixels))
         return true;
     const double *A = win_of(w, e->a), *B = win_of(w, e->b);
-    double dx = B[0] - A[0], dy = B[1] - A[1], len = hypot(dx, dy);
+    double dx = B[0] - A[0], dy = B[1] - A[1], len = length(dx, dy);
     if (!(len > 2 * SAMPLE_MARGIN))
         return true;
     int x0, x1, y0, y1;
@@ -195,19 +200,21 @@ static double largest_side(const lgl_refine_work *w, size_t t)
     return px;
 }
 
-/* The pixel centres strictly inside triangle t (farther than the margin
- * from each side), appended to w->cand from n. */
-static bool triangle_candidates(lgl_refine_work *w, const lgl_refine_params *p, const unsigned *c, size_t t,
-                                size_t *n)
+/* The pixel centres strictly inside small triangle t (farther than the
+ * margin from each side), appended to w->cand from n. */
+static bool small_triangle(const lgl_refine_work *w, const lgl_refine_params *p, const unsigned *c, size_t t)
 {
-    if (c[0] == c[1] || c[1] == c[2] || c[2] == c[0] || !refine_small(p, largest_side(w, t)))
-        return true;
+    return c[0] != c[1] && c[1] != c[2] && c[2] != c[0] && refine_small(p, largest_side(w, t));
+}
+
+static bool triangle_candidates(lgl_refine_work *w, const unsigned *c, size_t t, size_t *n)
+{
     const double *A = win_of(w, c[0]), *B = win_of(w, c[1]), *C = win_of(w, c[2]);
     double d = (B[0] - A[0]) * (C[1] - A[1]) - (C[0] - A[0]) * (B[1] - A[1]);
     if (!(fabs(d) > 1e-12))
         return true;
-    double side[3] = {hypot(C[0] - B[0], C[1] - B[1]), hypot(C[0] - A[0], C[1] - A[1]),
-                      hypot(B[0] - A[0], B[1] - A[1])}; /* opposite corner k */
+    double side[3] = {length(C[0] - B[0], C[1] - B[1]), length(C[0] - A[0], C[1] - A[1]),
+                      length(B[0] - A[0], B[1] - A[1])}; /* opposite corner k */
     int x0, x1, y0, y1;
     centre_range(A[0], B[0], C[0], &x0, &x1);
     centre_range(A[1], B[1], C[1], &y0, &y1);
@@ -252,6 +259,43 @@ static bool record_inner_point(lgl_refine_work *w, const refine_sample *c, unsig
     return true;
 }
 
+/* Which of triangles [t0, t0 + n) are worth their pixel centres: those
+ * with points on their sides, and those whose centre is off by more than a
+ * quarter of the threshold (a quadratic error that vanishes at the corners
+ * is about half its largest there; the lower trigger leaves room for a
+ * highlight off the centre).  One sample a triangle instead of every
+ * pixel centre: the teapots' frame went 1.8x -> 2.5x of vertex shading
+ * with all of them tested. */
+static bool suspects(lgl_refine_work *w, const lgl_plan *plan, const lgl_refine_params *p, lgl_refine_mesh *m,
+                     const unsigned *tris, size_t t0, size_t n, bool *out)
+{
+    static const float centre[3] = {1.0f / 3, 1.0f / 3, 1.0f / 3};
+    lgl_refine_mesh *st = &w->stage;
+    st->nverts = 0;
+    if (!lgl_refine_reserve(st, n))
+        return false;
+    for (size_t i = 0; i < n; i++) {
+        size_t t = t0 + i;
+        out[i] = false;
+        if (!small_triangle(w, p, tris + 3 * t, t))
+            continue;
+        if (sides_split(w, (unsigned)t)) {
+            out[i] = true;
+            continue;
+        }
+        size_t c[3] = {tris[3 * t], tris[3 * t + 1], tris[3 * t + 2]};
+        lgl_refine_interpolate_lit(st, st->nverts++, m, c, centre, 3);
+    }
+    refine_light(w, plan, st, 0, st->nverts);
+    for (size_t i = 0, s = 0; i < n; i++) {
+        size_t t = t0 + i;
+        if (out[i] || !small_triangle(w, p, tris + 3 * t, t))
+            continue;
+        out[i] = refine_error(st, s++, m, tris + 3 * t, centre, 3) > lgl_refine_threshold(p) / 4;
+    }
+    return true;
+}
+
 bool refine_sample_interiors(lgl_refine_work *w, const lgl_plan *plan, const lgl_refine_params *p,
                              lgl_refine_mesh *m, const unsigned *tris, size_t ntris, size_t budget, size_t *used)
 {
@@ -262,10 +306,13 @@ bool refine_sample_interiors(lgl_refine_work *w, const lgl_plan *plan, const lgl
     const sample_kind kind = {
         .nc = 3, .vertices = triangle_vertices, .ctx = tris, .refined = sides_split, .record = record_inner_point};
     size_t left = budget;
-    for (size_t t0 = 0; t0 < ntris && left > 0;) {
-        size_t n = 0;
-        for (; t0 < ntris && n < STAGE_CHUNK; t0++)
-            if (!triangle_candidates(w, p, tris + 3 * t0, t0, &n))
+    bool suspect[SUSPECT_CHUNK];
+    for (size_t t0 = 0; t0 < ntris && left > 0; t0 += SUSPECT_CHUNK) {
+        size_t count = ntris - t0 < SUSPECT_CHUNK ? ntris - t0 : SUSPECT_CHUNK, n = 0;
+        if (!suspects(w, plan, p, m, tris, t0, count, suspect))
+            return false;
+        for (size_t i = 0; i < count; i++)
+            if (suspect[i] && !triangle_candidates(w, tris + 3 * (t0 + i), t0 + i, &n))
                 return false;
         if (!stage_candidates(w, plan, m, 0, n, 3, triangle_vertices, tris) || !keep_groups(w, p, m, n, &kind, &left))
             return false;
@@ -305,7 +352,7 @@ static void side_distances(const fan_point *t, const fan_point *q, double sign, 
 {
     for (int k = 0; k < 3; k++) {
         const fan_point *a = &t[k], *b = &t[(k + 1) % 3];
-        double len = hypot(b->x - a->x, b->y - a->y);
+        double len = length(b->x - a->x, b->y - a->y);
         d[k] = len > 0 ? sign * orient(a, b, q) / len : -1;
     }
 }
