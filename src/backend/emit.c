@@ -75,7 +75,10 @@ static void restore_array(binder *b, GLenum cap, const lgl_client_array *a, GLui
  * array the program enabled is switched off for the draw.  A texture
  * unit, fog coordinate or edge flag litgl has no array for (unchanged
  * since glBegin) comes from the backend's current value. */
-static bool imm_texcoords(const lgl_immediate *im, int u) { return u == 0 || (im->varied & (1u << u)); }
+static bool imm_texcoords(const lgl_immediate *im, int u)
+{
+    return (u == 0 && !im->tex0_constant) || (im->varied & (1u << u));
+}
 
 static void bind_immediate(const lgl_gl_table *gl, const lgl_state *s, const lgl_immediate *im)
 {

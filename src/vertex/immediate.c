@@ -46,6 +46,9 @@ static bool reserve(lgl_immediate *im, size_t n)
     return true;
 }
 
+/* A glBegin/glEnd of independent primitives is lit and drawn in pieces of
+ * IMM_PIECE vertices (flush_full_piece). */
+enum { IMM_PIECE = 12 * 4096 };
 static void flush_full_piece(lgl_context *c);
 /* An unlit glBegin(GL_QUADS) replayed from one of litgl's lists: the
  * backend draws it as it draws its own list's quads when the vertices go
@@ -73,6 +76,7 @@ void lgl_vertex_begin(lgl_context *c, GLenum mode)
     im->varied = 0;
     im->secondary_set = false;
     im->from_list = c->dl.depth > 0;
+    memcpy(im->tex0_begin, c->st.texcoord[0], sizeof im->tex0_begin);
     lgl_eval_invalidate(im->eval);
     c->st.in_begin = true;
     if (!im->buffering) {
@@ -89,7 +93,9 @@ void lgl_vertex_vertex(lgl_context *c, float x, float y, float z, float w)
         c->gl.Vertex4f(x, y, z, w);
         return;
     }
-    if (!reserve(im, im->count + 1)) {
+    /* Called once per vertex: the common case (room left, no attribute
+     * beyond the four, no piece full) takes no call. */
+    if (__builtin_expect(im->count >= im->cap, 0) && !reserve(im, im->count + 1)) {
         lgl_state_error(&c->st, GL_OUT_OF_MEMORY);
         return;
     }
@@ -103,8 +109,10 @@ void lgl_vertex_vertex(lgl_context *c, float x, float y, float z, float w)
     memcpy(im->nrm + 3 * i, s->normal, 3 * sizeof(float));
     memcpy(im->col + 4 * i, s->color, 4 * sizeof(float));
     memcpy(im->tex + 4 * i, s->texcoord[0], 4 * sizeof(float));
-    lgl_imm_attribs_store(c, i);
-    flush_full_piece(c);
+    if (__builtin_expect(im->varied != 0, 0))
+        lgl_imm_attribs_store(c, i);
+    if (__builtin_expect(im->count >= IMM_PIECE, 0))
+        flush_full_piece(c);
 }
 
 void lgl_vertex_material_event(lgl_context *c, GLenum face, GLenum pname, const double *v, int n)
@@ -159,9 +167,21 @@ static void list_quads(lgl_immediate *im, lgl_emit_call *e)
     e->end = (GLuint)(im->count - 1);
 }
 
+/* True when every buffered vertex has unit 0's coordinates of glBegin:
+ * the usual glBegin/glEnd without glTexCoord, where binding an array of
+ * copies costs the backend more than the draw reads from it. */
+static bool tex0_constant(const lgl_immediate *im)
+{
+    for (size_t i = 0; i < im->count; i++)
+        if (memcmp(im->tex + 4 * i, im->tex0_begin, sizeof im->tex0_begin) != 0)
+            return false;
+    return true;
+}
+
 static void light_and_emit(lgl_context *c)
 {
     lgl_immediate *im = &c->imm;
+    im->tex0_constant = tex0_constant(im);
     lgl_lit_batch out;
     if (!lgl_scratch_outputs(c, im->count, &out))
         return;
@@ -200,7 +220,6 @@ static void light_and_emit(lgl_context *c)
  * primitives in the same order, with each glMaterial applied at its
  * vertex.  Strips, loops, fans and polygons stay whole: a boundary would
  * break their connectivity and restart their line stipple. */
-enum { IMM_PIECE = 12 * 4096 };
 
 static void flush_full_piece(lgl_context *c)
 {

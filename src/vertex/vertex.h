@@ -63,6 +63,11 @@ typedef struct lgl_immediate {
     float *nrm; /* 3 per vertex */
     float *col; /* 4 per vertex */
     float *tex; /* 4 per vertex, texture unit 0 */
+    /* Unit 0's coordinates at glBegin (the backend's current ones while
+     * litgl buffers); tex0_constant: every vertex has them, so the backend
+     * draws them from its current value and needs no array. */
+    float tex0_begin[4];
+    bool tex0_constant;
     /* Attributes kept per vertex only once they change inside this
      * glBegin/glEnd (bit u of `varied` for texture unit u >= 1, and
      * LGL_VARIED_FOG, LGL_VARIED_EDGE): until then every vertex has the

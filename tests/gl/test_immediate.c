@@ -47,6 +47,38 @@ static void s_texcoords_unit0(void *u)
     sphere(tex_unit0);
 }
 
+/* Unit 0 constant through a glBegin/glEnd (litgl then gives the backend
+ * no array for it): set before glBegin only, set inside to the value it
+ * had, changed halfway, and with the program's own unit-0 array enabled
+ * (off for litgl's draw, back on after). */
+static void tex_none(size_t v) { (void)v; }
+static void tex_same(size_t v) { (void)v; glTexCoord2f(0.125f, 0.875f); }
+static void tex_late(size_t v)
+{
+    if (v > mesh.nverts / 2)
+        glTexCoord3f(0.5f, 0.25f, (float)v / (float)mesh.nverts);
+}
+
+static void s_texcoords_constant(void *u)
+{
+    (void)u;
+    static const GLfloat array_coords[4 * 64] = {0.75f, 0.5f};
+    su_view();
+    glTexCoord4f(0.25f, 0.5f, 0.75f, 2.0f);
+    sphere(tex_none);
+    glTexCoord2f(0.125f, 0.875f);
+    sphere(tex_same);
+    sphere(tex_late);
+    glTexCoordPointer(2, GL_FLOAT, 0, array_coords);
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    glTexCoord2f(0.375f, 0.625f);
+    sphere(tex_none);
+    glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+    glBegin(GL_POINTS); /* the current coordinates after the blocks */
+    glVertex3f(0.1f, 0.2f, 0.3f);
+    glEnd();
+}
+
 /* ---- texture unit 1, rendered ---- */
 
 static void checker_on_unit1(void)
@@ -297,6 +329,7 @@ int main(void)
 {
     t_mesh_sphere(&mesh, 14, 10);
     su_texture_parity("glTexCoord/glMultiTexCoord(GL_TEXTURE0)", s_texcoords_unit0, NULL);
+    su_texture_parity("unit 0 constant, same, changed halfway, program array on", s_texcoords_constant, NULL);
     su_render_parity("glMultiTexCoord(GL_TEXTURE1) per vertex", s_unit1, NULL, 3);
     su_render_parity("unit 1 from an array via glArrayElement", s_unit1_array, NULL, 3);
     su_render_parity("unit 1 set once before glBegin", s_unit1_constant, NULL, 3);
