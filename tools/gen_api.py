@@ -194,6 +194,20 @@ HAND_RECORDED = {
     "glDrawElementsBaseVertex", "glDrawRangeElementsBaseVertex", "glMultiDrawElementsBaseVertex",
 }
 
+# Commands whose executors do not give the program's colour array back to
+# the backend before they run (src/backend/emit.c lends litgl's from one lit
+# draw to the next): they neither read nor change client-array state.  The
+# array draws decide for themselves (a lit draw keeps it lent, a forwarded
+# one settles: src/api/arrays.c, src/vertex/draw.c).  Every other command
+# settles first.
+LENT_ARRAYS_BLIND = {
+    "glDrawArrays", "glDrawElements", "glDrawRangeElements",
+    "glMatrixMode", "glLoadIdentity", "glLoadMatrixf", "glLoadMatrixd", "glMultMatrixf", "glMultMatrixd",
+    "glPushMatrix", "glPopMatrix", "glTranslatef", "glTranslated", "glRotatef", "glRotated",
+    "glScalef", "glScaled",
+    "glMaterialf", "glMaterialfv", "glMateriali", "glMaterialiv",
+}
+
 # Compiled commands that read pixels through the unpack pixel-store state:
 # the recorder keeps the state with the data, and replay restores it.
 # With a pixel-unpack buffer bound, the recorder reads the data from the
@@ -655,12 +669,14 @@ def executor(api, cmd):
     litgl's handled code, or the backend's function."""
     head = "%s lgl_x_%s(%s)\n{\n" % (cmd.ret, cmd.member, x_params(cmd))
     args = cmd.arg_list()
+    settle = ("    (void)lgl_c;\n" if cmd.name in LENT_ARRAYS_BLIND
+              else "    lgl_arrays_settle(lgl_c);\n")
     if cmd.name in api.handled:
-        return head + "    (void)lgl_c;\n    %slgl_h_%s(%s);\n}\n\n" % (ret_prefix(cmd), cmd.name, args)
+        return head + settle + "    %slgl_h_%s(%s);\n}\n\n" % (ret_prefix(cmd), cmd.name, args)
     target = api.handled_target(cmd)
     if target:
         return head + "    %slgl_x_%s(%s);\n}\n\n" % (ret_prefix(cmd), target[2:], c_args(cmd))
-    body = []
+    body = [] if cmd.name in LENT_ARRAYS_BLIND else [settle]
     if not allowed_in_begin(cmd.name):
         body.append("    if (__builtin_expect(lgl_c->st.in_begin, 0)) {\n"
                     "        lgl_state_error(&lgl_c->st, GL_INVALID_OPERATION);\n"

@@ -291,11 +291,13 @@ static bool draw_route(lgl_context *c, GLenum err, bool *forward)
     *forward = false;
     if (err != GL_NO_ERROR) {
         *forward = lgl_api_settle(c, err);
+        lgl_arrays_settle(c);
         return false;
     }
     if (lgl_vertex_lit(c) && c->st.vertex_array.enabled)
         return true;
     *forward = true;
+    lgl_arrays_settle(c); /* the backend draws with the program's arrays */
     atomic_fetch_add(&lgl_statistics.forwarded_draws, 1);
     return false;
 }
@@ -311,8 +313,10 @@ void lgl_h_glDrawArrays(GLenum mode, GLint first, GLsizei count)
         if (!forward)
             locked_draw_arrays(c, mode, first, count);
     }
-    if (forward)
+    if (forward) {
+        lgl_arrays_settle(c);
         c->gl.DrawArrays(mode, first, count);
+    }
 }
 
 static GLenum elements_error(lgl_context *c, GLenum mode, GLsizei count, GLenum type)

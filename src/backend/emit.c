@@ -4,7 +4,11 @@
  * sum, and two-sided lighting as two culled passes, so that facing is
  * decided by the backend's own rasterizer exactly as GL decides it.
  * litgl's arrays are client memory, so they are given with buffer 0 bound;
- * the program's pointers, bindings and lock are put back afterwards. */
+ * the program's pointers, bindings and lock are put back afterwards -- all
+ * but the colour array, which stays litgl's from one lit draw to the next
+ * (a per-object program changes the backend's vertex arrays twice per
+ * object otherwise) and is given back by lgl_backend_return_arrays the
+ * moment anything else reaches the backend (context.h, lgl_arrays_settle). */
 #include "backend.h"
 #include "context.h"
 
@@ -179,7 +183,9 @@ void lgl_emit_lit(lgl_context *c, const lgl_emit_call *e)
         gl->BindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
     if (e->imm)
         bind_immediate(gl, s, e->imm);
-    set_client(gl, GL_COLOR_ARRAY, true);
+    if (!c->color_lent)
+        set_client(gl, GL_COLOR_ARRAY, true);
+    c->color_lent = true;
     /* With lighting on, colour sum always applies and the secondary colour
      * is lighting's: the specular sum, or zero. */
     if (separate)
@@ -199,12 +205,25 @@ void lgl_emit_lit(lgl_context *c, const lgl_emit_call *e)
     if (separate || s->secondary_array.enabled)
         restore_array(&b, GL_SECONDARY_COLOR_ARRAY, &s->secondary_array, s->buffer_binding.secondary,
                       gl->SecondaryColorPointer);
-    restore_array(&b, GL_COLOR_ARRAY, &s->color_array, s->buffer_binding.color, gl->ColorPointer);
     if (e->imm)
         unbind_immediate(&b, s, e->imm);
     bind_to(&b, s->buffer_binding.array);
     if (unbind_elements)
         gl->BindBuffer(GL_ELEMENT_ARRAY_BUFFER, s->buffer_binding.element);
+    if (s->array_lock.locked)
+        gl->LockArraysEXT(s->array_lock.first, s->array_lock.count);
+}
+
+void lgl_backend_return_arrays(lgl_context *c)
+{
+    const lgl_gl_table *gl = &c->gl;
+    const lgl_state *s = &c->st;
+    c->color_lent = false;
+    if (s->array_lock.locked)
+        gl->UnlockArraysEXT();
+    binder b = {.gl = gl, .bound = s->buffer_binding.array};
+    restore_array(&b, GL_COLOR_ARRAY, &s->color_array, s->buffer_binding.color, gl->ColorPointer);
+    bind_to(&b, s->buffer_binding.array);
     if (s->array_lock.locked)
         gl->LockArraysEXT(s->array_lock.first, s->array_lock.count);
 }
@@ -224,6 +243,7 @@ void lgl_backend_sync_bypass(lgl_context *c, bool bypass)
 {
     const lgl_gl_table *gl = &c->gl;
     const lgl_state *s = &c->st;
+    lgl_arrays_settle(c); /* bypassed draws are the backend's own */
     /* Materials first: with colour material on in the backend, the
      * backend would overwrite them from its current colour anyway. */
     material_to_backend(gl, GL_FRONT, &s->env.material[0]);

@@ -44,6 +44,10 @@ typedef struct lgl_context {
     bool bypass;      /* forward everything untouched */
     enum lgl_precision precision;
     bool phong;       /* LITGL_SPECULAR: Phong's specular model (lgl_env.phong) */
+    /* The backend's colour array is litgl's, lent from one lit draw to the
+     * next (src/backend/emit.c); lgl_arrays_settle gives the program's
+     * back before anything else reaches the backend. */
+    bool color_lent;
     lgl_state st;
     lgl_immediate imm;
     lgl_scratch scratch;
@@ -63,6 +67,16 @@ typedef struct lgl_context {
  * through an interposed MakeCurrent, a process default context backed by
  * whatever GL comes next in symbol order.  Never NULL. */
 lgl_context *lgl_cur(void);
+
+/* The program's colour array back in the backend when litgl's is lent
+ * (emit.c): called by every executor but the few that cannot see it
+ * (tools/gen_api.py, LENT_ARRAYS_BLIND) and by every forwarded draw. */
+void lgl_backend_return_arrays(lgl_context *c);
+static inline void lgl_arrays_settle(lgl_context *c)
+{
+    if (__builtin_expect(c->color_lent, 0))
+        lgl_backend_return_arrays(c);
+}
 
 /* Binding (context.c).  lgl_context_bind(NULL) unbinds the thread.
  * lgl_context_for is lgl_context_for_ws(LGL_WINSYS_OSMESA, NULL, ...). */

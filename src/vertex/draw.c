@@ -177,6 +177,7 @@ static void draw_range(lgl_context *c, lgl_emit_call *e, const lgl_lit_source *s
 static void unlit(lgl_context *c, const lgl_emit_call *e)
 {
     atomic_fetch_add(&lgl_statistics.forwarded_draws, 1);
+    lgl_arrays_settle(c);
     if (e->elements)
         c->gl.DrawElements(e->mode, e->count, e->type, e->indices);
     else

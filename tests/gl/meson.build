@@ -41,3 +41,7 @@ test('adaptive', test_adaptive, suite: ['gl', 'refine'], timeout: 300)
 test_phong_gl = executable('test_phong', 'test_phong.c', link_with: gl_harness, dependencies: gl_test_deps)
 test('phong-default', test_phong_gl, args: ['blinn'], suite: 'gl', env: ['LITGL_SPECULAR=', 'LITGL_BYPASS='])
 test('phong-env', test_phong_gl, args: ['phong'], suite: 'gl', env: ['LITGL_SPECULAR=phong', 'LITGL_BYPASS='])
+# litgl's colour array lent to the backend between lit draws (issue 12,
+# src/backend/emit.c): every way the program sees array state sees its own.
+test('lent_arrays', executable('test_lent_arrays', 'test_lent_arrays.c', link_with: gl_harness,
+  dependencies: gl_test_deps), suite: 'gl', timeout: 300)
