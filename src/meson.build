@@ -17,6 +17,7 @@ litgl_sources = files(
   'context/glx.c',
   'context/interpose.c',
   'context/osmesa.c',
+  'dlist/cae_window.c',
   'dlist/compsize.c',
   'dlist/dlist.c',
   'dlist/record_arrays.c',

@@ -54,7 +54,7 @@ void lgl_h_glDisable(GLenum cap) { set_enable(cap, false); }
 GLboolean lgl_h_glIsEnabled(GLenum cap)
 {
     lgl_context *c = lgl_cur();
-    if (!lgl_api_outside_begin(c))
+    if (!lgl_api_outside_begin(c) || lgl_cae_refuse(c))
         return GL_FALSE;
     bool on;
     if (lgl_state_is_enabled(&c->st, cap, &on))
@@ -159,6 +159,8 @@ GLenum lgl_h_glGetError(void)
         lgl_state_error(&c->st, pending != GL_NO_ERROR ? pending : GL_INVALID_OPERATION);
         return GL_NO_ERROR;
     }
+    if (lgl_cae_refuse(c)) /* Mesa inside its glBegin: 0, the error kept (cae_window.h) */
+        return GL_NO_ERROR;
     GLenum e = c->st.error;
     if (e != GL_NO_ERROR) {
         /* The latch holds the first error: what the backend recorded

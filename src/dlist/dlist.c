@@ -117,6 +117,7 @@ unsigned char *lgl_dl_append(lgl_context *c, unsigned command, size_t bytes)
     size_t need = 8 + ((bytes + 7) & ~(size_t)7);
     if (!l || bytes > UINT32_MAX)
         return NULL;
+    lgl_cae_before_record(c, command);
     if (l->size + need > l->cap) {
         size_t cap = l->cap ? l->cap : 256;
         while (cap < l->size + need)
@@ -235,6 +236,7 @@ void lgl_h_glNewList(GLuint list, GLenum mode)
     c->dl.name = list;
     c->dl.compiling = true;
     c->dl.execute = mode == GL_COMPILE_AND_EXECUTE;
+    lgl_cae_reset(c);
 }
 
 void lgl_h_glEndList(void)
@@ -252,6 +254,7 @@ void lgl_h_glEndList(void)
         lgl_state_error(&c->st, GL_INVALID_OPERATION);
         return;
     }
+    lgl_cae_end_list(c);
     lgl_dl_space *s = c->dl.space;
     lgl_dlist *l = c->dl.building, *old = NULL;
     c->dl.building = NULL;
@@ -342,7 +345,7 @@ GLuint lgl_h_glGenLists(GLsizei range)
     lgl_context *c = lgl_cur();
     if (c->bypass)
         return c->gl.GenLists(range);
-    if (!lgl_api_outside_begin(c))
+    if (!lgl_api_outside_begin(c) || lgl_cae_refuse(c))
         return 0;
     if (range < 0) {
         lgl_state_error(&c->st, GL_INVALID_VALUE);
@@ -389,7 +392,7 @@ void lgl_h_glDeleteLists(GLuint list, GLsizei range)
         c->gl.DeleteLists(list, range);
         return;
     }
-    if (!lgl_api_outside_begin(c))
+    if (!lgl_api_outside_begin(c) || lgl_cae_refuse(c))
         return;
     if (range < 0) {
         lgl_state_error(&c->st, GL_INVALID_VALUE);
@@ -414,7 +417,7 @@ GLboolean lgl_h_glIsList(GLuint list)
     lgl_context *c = lgl_cur();
     if (c->bypass)
         return c->gl.IsList(list);
-    if (!lgl_api_outside_begin(c))
+    if (!lgl_api_outside_begin(c) || lgl_cae_refuse(c))
         return GL_FALSE;
     lgl_dlist *l = acquire(c->dl.space, list);
     list_unref(l);

@@ -13,6 +13,8 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "cae_window.h"
+
 struct lgl_context;
 
 #define LGL_MAX_LIST_NESTING 64
@@ -54,6 +56,7 @@ typedef struct lgl_dl_state {
     /* The current attributes before a replayed array draw. */
     float saved_color[4], saved_normal[3], saved_secondary[4];
     float saved_texcoord[8][4];
+    lgl_cae_model cae; /* Mesa's vertex store, for GL_COMPILE_AND_EXECUTE */
 } lgl_dl_state;
 
 /* litglParameteri(LITGL_BYPASS) while a list is compiled: kept for

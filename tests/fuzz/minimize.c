@@ -12,9 +12,12 @@
 
 #include "fuzz.h"
 
+/* A difference must stay at its call (the observation headers carry the
+ * original call numbers): else the minimizer drifts to whichever other
+ * difference the cut sequence shows and the reproducer shows another bug. */
 static bool same_failure(const fz_result *a, const fz_result *b)
 {
-    return a->verdict == b->verdict;
+    return a->verdict == b->verdict && (a->verdict != FZ_DIFFERENCE || a->call == b->call);
 }
 
 static bool fails(const fz_runner *r, unsigned long long seed, size_t calls, const size_t *idx, size_t m, size_t n,

@@ -121,8 +121,118 @@ static void gen_lists_after_largest(void)
     get_error();
 }
 
+/* fuzz-run seeds 1001, 1019: in a list compiled with
+ * GL_COMPILE_AND_EXECUTE, Mesa executes its gathered vertices when an
+ * attribute grows the vertex format in the middle of a primitive (here the
+ * texture coordinate after the first vertex): that part ends in glBegin
+ * without glEnd, and Mesa's executor stays inside glBegin until the next
+ * compiled command or glEndList.  glGetError there answers 0 and keeps
+ * the error (the stray glEnd's); a command Mesa runs at once without
+ * compiling it is GL_INVALID_OPERATION (src/dlist/cae_window.h). */
+static int window_command;
+
+static void grow_format_mid_primitive(void)
+{
+    glBegin(GL_LINE_STRIP);
+    glNormal3f(0, 0, 1);
+    glVertex4f(0.25f, 0.5f, 0, 1);
+    glTexCoord2f(1, 0);
+    glVertex2f(0, 0);
+    glEnd();
+}
+
+static void cae_window_get_error(void)
+{
+    glEnd();
+    glNewList(9, GL_COMPILE_AND_EXECUTE);
+    grow_format_mid_primitive();
+    get_error();
+    glEndList();
+    get_error();
+    get_error();
+}
+
+static void cae_window_command(void)
+{
+    static GLfloat feedback[16];
+    glNewList(5, GL_COMPILE);
+    glEndList();
+    glNewList(9, GL_COMPILE_AND_EXECUTE);
+    grow_format_mid_primitive();
+    switch (window_command) {
+    case 0: glIsEnabled(GL_LIGHTING); break;
+    case 1: glIsList(5); break;
+    case 2: names[0] = glGenLists(1); break;
+    case 3: glDeleteLists(5, 1); break;
+    case 4: glFeedbackBuffer(16, GL_2D, feedback); glRenderMode(GL_FEEDBACK); break;
+    case 5: glFinish(); break;
+    case 6: glShadeModel(GL_FLAT); break;
+    case 7: glEnable(GL_LIGHTING); glIsEnabled(GL_LIGHTING); break; /* compiled first: the window closes */
+    case 8: glGetIntegerv(GL_LIST_MODE, (GLint *)names); break;     /* Mesa does not check */
+    }
+    glEndList();
+    get_error();
+    names[1] = glIsList(5);
+    names[2] = (GLuint)glRenderMode(GL_RENDER);
+}
+
+/* No window: the format grows before the first vertex, outside a
+ * primitive, or in a list that is only compiled. */
+static int quiet_case;
+
+static void cae_no_window(void)
+{
+    glNewList(9, quiet_case == 2 ? GL_COMPILE : GL_COMPILE_AND_EXECUTE);
+    glBegin(GL_POINTS);
+    if (quiet_case == 0)
+        glColor3f(1, 0, 0);
+    glVertex2f(0, 0);
+    if (quiet_case != 0) {
+        glEnd();
+        glColor4f(1, 0, 0, 1);
+        if (quiet_case == 2)
+            glBegin(GL_POINTS), glVertex2f(0, 0), glNormal3f(0, 0, 1);
+        glBegin(GL_POINTS);
+    }
+    glEnd();
+    get_error();
+    glIsEnabled(GL_LIGHTING);
+    glEndList();
+    get_error();
+}
+
+static void check_cae_window(void)
+{
+    static const GLenum pending_kept[] = {GL_NO_ERROR, GL_INVALID_OPERATION, GL_NO_ERROR};
+    check("cae-window-get-error", cae_window_get_error, pending_kept, 3);
+    static const char *const what[] = {"is-enabled", "is-list", "gen-lists", "delete-lists", "render-mode",
+                                       "finish", "shade-model", "compiled-first", "get-integer"};
+    for (window_command = 0; window_command < 9; window_command++) {
+        static const GLenum refused[] = {GL_INVALID_OPERATION}, answered[] = {GL_NO_ERROR};
+        char name[64];
+        snprintf(name, sizeof name, "cae-window-%s", what[window_command]);
+        names[0] = 77;
+        check(name, cae_window_command, window_command >= 7 ? answered : refused, 1);
+        /* glDeleteLists refused: list 5 is still there; glRenderMode
+         * refused: still GL_RENDER, so the last glRenderMode answers 0;
+         * glGenLists refused answers 0. */
+        if (names[1] != GL_TRUE || names[2] != 0 || (window_command == 2 && names[0] != 0)) {
+            failures++;
+            fprintf(stderr, "FAIL %s: glIsList %u, glRenderMode %u, glGenLists %u\n", name, names[1], names[2],
+                    names[0]);
+        }
+    }
+    static const GLenum quiet[] = {GL_NO_ERROR, GL_NO_ERROR};
+    for (quiet_case = 0; quiet_case < 3; quiet_case++) {
+        char name[64];
+        snprintf(name, sizeof name, "cae-no-window-%d", quiet_case);
+        check(name, cae_no_window, quiet, 2);
+    }
+}
+
 int main(void)
 {
+    check_cae_window();
     static const GLenum no_error[] = {GL_NO_ERROR};
     check("gen-lists-after-largest", gen_lists_after_largest, no_error, 1);
     if (names[0] != 10 || names[1] != 11 || names[2] != 13) {

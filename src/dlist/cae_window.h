@@ -1,0 +1,48 @@
+/* What Mesa's own executor is inside while a list is compiled with
+ * GL_COMPILE_AND_EXECUTE.
+ *
+ * Mesa 22.3.6 gathers a list's vertices in a store and executes the
+ * store's primitives only when it compiles them into a list node: at the
+ * next command that is not a vertex or an attribute, at glEndList, and
+ * when an attribute grows the store's vertex format (a new attribute or
+ * a larger size) while the store holds vertices.  A node cut in the
+ * middle of a primitive ends with a glBegin and no glEnd, so from then on
+ * until the next node is executed Mesa is inside glBegin/glEnd for every
+ * command it executes at once: glGetError, glIsEnabled, glIsList,
+ * glGenLists, glDeleteLists, glRenderMode, glFinish and (executed before
+ * it is compiled) glShadeModel raise GL_INVALID_OPERATION there (measured on
+ * Mesa alone: tests/fuzz/test_found.c, fuzz-found-mesa).  litgl executes the list's glBegin and glEnd
+ * when they come, so it models Mesa's store to give the same errors. */
+#ifndef LITGL_CAE_WINDOW_H
+#define LITGL_CAE_WINDOW_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+struct lgl_context;
+
+enum { LGL_CAE_ATTRIBS = 26 };
+
+typedef struct lgl_cae_model {
+    size_t scanned;                        /* bytes of the list already modelled */
+    unsigned char size[LGL_CAE_ATTRIBS];   /* the store's vertex format */
+    unsigned vertices;                     /* vertices in the store */
+    bool used;                             /* the store holds a primitive or a vertex */
+    bool in_prim;                          /* a glBegin compiled without its glEnd */
+    bool inside;                           /* Mesa's executor is inside glBegin/glEnd */
+} lgl_cae_model;
+
+/* glNewList: a fresh store. */
+void lgl_cae_reset(struct lgl_context *c);
+/* Before a record of `command` is appended to the list being compiled. */
+void lgl_cae_before_record(struct lgl_context *c, unsigned command);
+/* glEndList: the store is compiled and executed. */
+void lgl_cae_end_list(struct lgl_context *c);
+/* Whether a command executed now finds Mesa inside glBegin/glEnd
+ * (always false unless a list is compiled with GL_COMPILE_AND_EXECUTE). */
+bool lgl_cae_backend_inside(struct lgl_context *c);
+/* If so, the command's GL_INVALID_OPERATION is recorded and true returned:
+ * the caller does nothing more. */
+bool lgl_cae_refuse(struct lgl_context *c);
+
+#endif
