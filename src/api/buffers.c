@@ -119,13 +119,13 @@ void lgl_h_glBufferData(GLenum target, GLsizeiptr size, const void *data, GLenum
         return;
     GLuint name = bound_buffer(c, target);
     GLenum err = GL_NO_ERROR;
-    if (tracked_binding(&c->st, target)) {
-        if (size < 0)
+    if (tracked_binding(&c->st, target)) { /* Mesa's order: the binding, then size and usage */
+        if (name == 0)
+            err = GL_INVALID_OPERATION;
+        else if (size < 0)
             err = GL_INVALID_VALUE;
         else if (!valid_usage(usage))
             err = GL_INVALID_ENUM;
-        else if (name == 0)
-            err = GL_INVALID_OPERATION;
     }
     if (!lgl_api_settle(c, err))
         return;

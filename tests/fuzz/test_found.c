@@ -230,8 +230,28 @@ static void check_cae_window(void)
     }
 }
 
+/* fuzz-run seed 5: glBufferData with no buffer bound is
+ * GL_INVALID_OPERATION before its size or usage is looked at. */
+static void buffer_data_unbound_first(void)
+{
+    glBufferData(GL_ARRAY_BUFFER, -1, NULL, GL_STATIC_DRAW);
+    get_error();
+    glBufferData(GL_ARRAY_BUFFER, 4, NULL, 0x1234);
+    get_error();
+    GLuint b;
+    glGenBuffers(1, &b);
+    glBindBuffer(GL_ARRAY_BUFFER, b);
+    glBufferData(GL_ARRAY_BUFFER, -1, NULL, 0x1234);
+    get_error();
+    glBufferData(GL_ARRAY_BUFFER, 4, NULL, 0x1234);
+    get_error();
+}
+
 int main(void)
 {
+    static const GLenum unbound_first[] = {GL_INVALID_OPERATION, GL_INVALID_OPERATION, GL_INVALID_VALUE,
+                                           GL_INVALID_ENUM};
+    check("buffer-data-unbound-first", buffer_data_unbound_first, unbound_first, 4);
     check_cae_window();
     static const GLenum no_error[] = {GL_NO_ERROR};
     check("gen-lists-after-largest", gen_lists_after_largest, no_error, 1);
