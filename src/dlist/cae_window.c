@@ -35,6 +35,13 @@ static int count_after(const char *name, const char *prefix)
     return strspn(t, "bsifdvu") == strlen(t) && *t ? name[n] - '0' : 0;
 }
 
+/* Whether name is prefix then one or more type letters of `types`. */
+static bool typed(const char *name, const char *prefix, const char *types)
+{
+    size_t n = strlen(prefix), len = strlen(name);
+    return len > n && strncmp(name, prefix, n) == 0 && strspn(name + n, types) == len - n;
+}
+
 static cmd_class classify(const char *name)
 {
     static const struct { const char *prefix; unsigned char attr; } attribs[] = {
@@ -53,13 +60,13 @@ static cmd_class classify(const char *name)
             return (cmd_class){K_ATTRIB, attribs[k].attr, (unsigned char)n};
     if ((n = count_after(name, "glMultiTexCoord")) > 0)
         return (cmd_class){K_MULTITEX, A_TEX0, (unsigned char)n};
-    if (!strncmp(name, "glFogCoord", 10) && strspn(name + 10, "fdv") == strlen(name + 10) && name[10])
+    if (typed(name, "glFogCoord", "fdv"))
         return (cmd_class){K_ATTRIB, A_FOG, 1};
     if (!strcmp(name, "glEdgeFlag") || !strcmp(name, "glEdgeFlagv"))
         return (cmd_class){K_ATTRIB, A_EDGE, 1};
-    if (!strncmp(name, "glMaterial", 10) && strspn(name + 10, "fiv") == strlen(name + 10) && name[10])
+    if (typed(name, "glMaterial", "fiv"))
         return (cmd_class){K_MATERIAL, 0, 0};
-    if (!strncmp(name, "glRect", 6) && strspn(name + 6, "sifdv") == strlen(name + 6) && name[6])
+    if (typed(name, "glRect", "sifdv"))
         return (cmd_class){K_RECT, 0, 0};
     /* Other per-vertex commands Mesa keeps in the store without a flush
      * (not modelled as attributes: colour index, generic attributes). */
