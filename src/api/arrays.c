@@ -22,11 +22,13 @@ static const GLenum color_types[] = {GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNS
 static bool pointer(lgl_context *c, lgl_client_array *a, GLuint *buffer, GLint size, GLint min_size, GLint max_size,
                     GLenum type, const GLenum *types, GLsizei stride, const void *ptr)
 {
-    GLenum err = GL_NO_ERROR;
-    if (size < min_size || size > max_size || stride < 0)
+    GLenum err = GL_NO_ERROR; /* Mesa's order: the stride, the type, the size */
+    if (stride < 0)
         err = GL_INVALID_VALUE;
     else if (!valid_type(type, types))
         err = GL_INVALID_ENUM;
+    else if (size < min_size || size > max_size)
+        err = GL_INVALID_VALUE;
     if (err == GL_NO_ERROR) {
         a->size = size;
         a->type = type;

@@ -247,8 +247,26 @@ static void buffer_data_unbound_first(void)
     get_error();
 }
 
+/* fuzz-run seed 1027: an array pointer with a wrong size and a wrong
+ * type is GL_INVALID_ENUM (Mesa checks the stride, then the type, then
+ * the size). */
+static void pointer_type_before_size(void)
+{
+    static float data[16];
+    glVertexPointer(1, 0x1234, 0, data);
+    get_error();
+    glColorPointer(2, 0x1234, 0, data);
+    get_error();
+    glTexCoordPointer(5, 0x1234, 0, data);
+    get_error();
+    glVertexPointer(1, 0x1234, -1, data);
+    get_error();
+}
+
 int main(void)
 {
+    static const GLenum type_first[] = {GL_INVALID_ENUM, GL_INVALID_ENUM, GL_INVALID_ENUM, GL_INVALID_VALUE};
+    check("pointer-type-before-size", pointer_type_before_size, type_first, 4);
     static const GLenum unbound_first[] = {GL_INVALID_OPERATION, GL_INVALID_OPERATION, GL_INVALID_VALUE,
                                            GL_INVALID_ENUM};
     check("buffer-data-unbound-first", buffer_data_unbound_first, unbound_first, 4);
