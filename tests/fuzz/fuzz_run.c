@@ -109,7 +109,9 @@ static enum fz_verdict run_one(const fz_runner *r, const char *exe, unsigned lon
     int status;
     while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
         ;
-    static const char *const reports[] = {"AddressSanitizer", "LeakSanitizer", "runtime error:",
+    /* Reports, not ASan's warning that an absurd allocation failed (with
+     * allocator_may_return_null the GL answers GL_OUT_OF_MEMORY). */
+    static const char *const reports[] = {"ERROR: AddressSanitizer", "ERROR: LeakSanitizer", "runtime error:",
                                           "UndefinedBehaviorSanitizer"};
     if (file_mentions(err, reports, 4)) {
         snprintf(why, why_size, "sanitizer report (see %s)", err);
