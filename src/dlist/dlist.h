@@ -13,6 +13,8 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "cae_window.h"
+
 struct lgl_context;
 
 #define LGL_MAX_LIST_NESTING 64
@@ -57,6 +59,7 @@ typedef struct lgl_dl_state {
     float saved_texcoord[8][4];
     float saved_fog_coord; /* these two are kept by the backend alone */
     GLboolean saved_edge_flag;
+    lgl_cae_model cae; /* Mesa's vertex store, for GL_COMPILE_AND_EXECUTE */
 } lgl_dl_state;
 
 /* litglParameteri(LITGL_BYPASS) while a list is compiled: kept for
