@@ -37,6 +37,16 @@ class Failure(Exception):
     pass
 
 
+def sanitizer_env(env):
+    """In the sanitizer pass of tools/dev test, env with its preload list
+    (the sanitizer runtimes and tests/sanitizer/keep_mesa.c's module, which
+    keeps Mesa's libraries mapped for LeakSanitizer's check at exit)."""
+    preload = os.environ.get("LITGL_SANITIZER_PRELOAD")
+    if preload:
+        env["LD_PRELOAD"] = preload
+    return env
+
+
 # ---- Xvfb -------------------------------------------------------------------
 
 def ensure_program(program, package):
@@ -128,7 +138,7 @@ class Tools:
         self.display = None
 
     def run_demo(self, args, expect_status=0, env_extra=None, display=True):
-        env = dict(os.environ, LITGL_STATS="1")
+        env = sanitizer_env(dict(os.environ, LITGL_STATS="1"))
         env.pop("WAYLAND_DISPLAY", None)
         env.pop("LITGL_BYPASS", None)
         env.pop("LITGL_PRECISION", None)
@@ -149,8 +159,8 @@ class Tools:
 
     def render(self, out, args):
         cmd = [self.render_exe, "--out", out] + args
-        env = {k: v for k, v in os.environ.items()
-               if k not in ("LITGL_BYPASS", "LITGL_PRECISION")}
+        env = sanitizer_env({k: v for k, v in os.environ.items()
+                             if k not in ("LITGL_BYPASS", "LITGL_PRECISION")})
         p = subprocess.run(cmd, cwd=self.workdir, env=env, capture_output=True, text=True,
                            timeout=RUN_SECONDS)
         if p.returncode != 0:
@@ -407,7 +417,7 @@ def scenario_live(tools):
     screenshot saved on the way out is the one the same keys give as a
     script.  The title shows the mode, the frame time and the vertex count."""
     xdotool = ensure_program("xdotool", "xdotool")
-    env = dict(os.environ, LITGL_STATS="1", DISPLAY=tools.display)
+    env = sanitizer_env(dict(os.environ, LITGL_STATS="1", DISPLAY=tools.display))
     env.pop("WAYLAND_DISPLAY", None)
     cmd = [tools.demo, "--scene", "sphere", "--size", "320x320", "--screenshot", "live.png"]
     print("check_demo: $ " + " ".join(cmd) + " (typed into)", flush=True)

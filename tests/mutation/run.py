@@ -206,9 +206,10 @@ def prepare_scratch(scratch):
     """A copy of the tree (sources only) at scratch, configured once.  The
     tests read ../shared/data beside the tree: a link to it beside the
     copy."""
-    shared, beside = os.path.join(ROOT, "..", "shared"), os.path.join(scratch, "..", "shared")
+    # normalized: the symlink is made before scratch itself exists
+    shared, beside = os.path.join(ROOT, "..", "shared"), os.path.abspath(os.path.join(scratch, "..", "shared"))
     if os.path.isdir(shared) and not os.path.exists(beside):
-        os.makedirs(os.path.dirname(os.path.abspath(beside)), exist_ok=True)
+        os.makedirs(os.path.dirname(beside), exist_ok=True)
         os.symlink(os.path.realpath(shared), beside)
     if not os.path.isdir(os.path.join(scratch, "build")):
         os.makedirs(scratch, exist_ok=True)

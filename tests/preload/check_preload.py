@@ -57,14 +57,28 @@ def check(cond, msg):
 SANITIZER_PRELOAD = os.environ.get("LITGL_SANITIZER_PRELOAD", "")
 
 
+def instrumented(program):
+    """Whether program is an executable of the sanitizer build (an ELF file
+    that needs libasan)."""
+    path = shutil.which(str(program)) or str(program)
+    try:
+        with open(path, "rb") as fh:
+            data = fh.read()
+    except OSError:
+        return False
+    return data[:4] == b"\x7fELF" and b"libasan.so" in data
+
+
 def with_sanitizer_preload(cmd, env):
-    """env with the sanitizer runtimes ahead of whatever it preloads;
-    litgl-run is given them alone and puts litgl after them."""
+    """env with the sanitizer runtimes (and tests/sanitizer/keep_mesa.c's
+    module) ahead of whatever it preloads; litgl-run is given them alone
+    and puts litgl after them; a program of the sanitizer build gets them
+    without litgl too, so the run without litgl is checked the same way."""
     if not SANITIZER_PRELOAD:
         return env
     if "LD_PRELOAD" in env:
         env["LD_PRELOAD"] = SANITIZER_PRELOAD + ":" + env["LD_PRELOAD"]
-    elif os.path.basename(str(cmd[0])) == "litgl-run":
+    elif os.path.basename(str(cmd[0])) == "litgl-run" or instrumented(cmd[0]):
         env["LD_PRELOAD"] = SANITIZER_PRELOAD
     return env
 
@@ -304,13 +318,22 @@ def t_glx(e):
 def t_dlopen(e, api):
     # The plugin by bare name: only the program's RUNPATH finds it.
     args = ["--api", api, "--plugin", os.path.basename(e.plugin)]
+    env = {}
+    if SANITIZER_PRELOAD:
+        # Under ASan glibc sees libasan's dlopen interceptor as the caller
+        # of every dlopen, with or without litgl, so no program's RUNPATH
+        # is searched (google/sanitizers#1219, LLVM bug 27790): the
+        # plugin's folder is named in LD_LIBRARY_PATH instead, and the
+        # RUNPATH is checked in the plain pass only.
+        env["LD_LIBRARY_PATH"] = os.path.dirname(os.path.abspath(e.plugin))
+        say("note: under ASan the plugin is found through LD_LIBRARY_PATH, not the RUNPATH")
     if api != "glx":
-        program_test(e, "dlopen-" + api, e.prog("dlopen"), None, args)
+        program_test(e, "dlopen-" + api, e.prog("dlopen"), None, args, env=env)
         return
     with xvfb() as display:
         for extra in ([], ["--context-current"]):
             program_test(e, f"dlopen-glx{'-cc' if extra else ''}", e.prog("dlopen"), None, args + extra,
-                         env={"DISPLAY": display})
+                         env=dict(env, DISPLAY=display))
 
 
 def t_share_buffers(e):
@@ -516,6 +539,8 @@ def t_glxgears(e):
             env.pop(k, None)
         cmd = [e.litgl_run, "--lib", e.lib, "--stats", "--capture", cap, "--frames", f"{frame}-{frame}",
                "--", "glxgears"]
+        # the sanitizer build's litgl needs the sanitizer runtimes first
+        env = with_sanitizer_preload(cmd, env)
         say(f"$ DISPLAY={display} {' '.join(cmd)}")
         started = time.time()
         proc = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)

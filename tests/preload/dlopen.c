@@ -126,11 +126,11 @@ static int run_glx(const prog_options *o)
     static const char *const names[] = {
         "glXChooseVisual", "glXCreateContext", "glXMakeCurrent", "glXChooseFBConfig",
         "glXGetVisualFromFBConfig", "glXCreateNewContext", "glXCreateWindow", "glXMakeContextCurrent",
-        "glXSwapBuffers", "glXDestroyContext",
+        "glXSwapBuffers", "glXDestroyContext", "glXDestroyWindow",
     };
     glx_fns glx;
     _Static_assert(sizeof glx == sizeof names / sizeof names[0] * sizeof(void *), "one name per member");
-    if (!h || !sym_all(h, names, (void **)&glx, 10))
+    if (!h || !sym_all(h, names, (void **)&glx, 11))
         return 1;
     glx_setup s;
     if (!glx_setup_window(&glx, &s, o->width, o->height, o->context_current))

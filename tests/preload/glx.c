@@ -28,6 +28,7 @@ int main(int argc, char **argv)
     const glx_fns glx = {
         glXChooseVisual, glXCreateContext, glXMakeCurrent, glXChooseFBConfig, glXGetVisualFromFBConfig,
         glXCreateNewContext, glXCreateWindow, glXMakeContextCurrent, glXSwapBuffers, glXDestroyContext,
+        glXDestroyWindow,
     };
     glx_setup s;
     if (!glx_setup_window(&glx, &s, o.width, o.height, o.context_current))

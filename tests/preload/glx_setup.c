@@ -91,6 +91,10 @@ void glx_setup_close(const glx_fns *glx, glx_setup *s)
 {
     glx->MakeCurrent(s->dpy, None, NULL);
     glx->DestroyContext(s->dpy, s->ctx);
+    /* the GLXWindow of context_current holds Mesa's drawable and its
+     * back buffer: left alive it is a leak (found by the sanitizer pass) */
+    if (s->drawable != s->window)
+        glx->DestroyWindow(s->dpy, s->drawable);
     XFree(s->vi);
     XDestroyWindow(s->dpy, s->window);
     XCloseDisplay(s->dpy);

@@ -17,6 +17,7 @@ typedef struct glx_fns {
     Bool (*MakeContextCurrent)(Display *, GLXDrawable, GLXDrawable, GLXContext);
     void (*SwapBuffers)(Display *, GLXDrawable);
     void (*DestroyContext)(Display *, GLXContext);
+    void (*DestroyWindow)(Display *, GLXWindow);
 } glx_fns;
 
 typedef struct glx_setup {
