@@ -171,6 +171,13 @@ MESA_COMPILED = [
     r"glDrawBuffers(ARB)?", r"glActiveStencilFaceEXT", r"glDepthBoundsEXT",
     r"glProgramStringARB", r"glBindProgramARB", r"glProgram(Local|Env)Parameter4(f|fv|d|dv)ARB",
     r"glNamedProgramLocalParameter4(f|fv|d|dv)EXT",
+    # EXT_direct_state_access's texture images (pixels copied at compile
+    # time, as for glTexImage*) and program strings
+    r"gl(Texture|MultiTex)(Sub)?Image[123]DEXT", r"glCopy(Texture|MultiTex)(Sub)?Image[123]DEXT",
+    r"glCompressed(Texture|MultiTex)(Sub)?Image[123]DEXT", r"glNamedProgramStringEXT",
+    r"glProgram(Env|Local)Parameters4fvEXT", r"glWindowPos4(d|f|i|s)v?MESA",
+    r"glStencilFuncSeparateATI", r"glTextureBarrier", r"glBindFragmentShaderATI",
+    r"glSetFragmentShaderConstantATI",
 ]
 
 # Draws Mesa's lists cannot hold: compiling one is GL_INVALID_OPERATION at
@@ -206,6 +213,10 @@ UNPACKED = {
     "glCompressedTexImage1D", "glCompressedTexImage2D", "glCompressedTexImage3D",
     "glCompressedTexSubImage1D", "glCompressedTexSubImage2D", "glCompressedTexSubImage3D",
 }
+# ... and their EXT_direct_state_access forms (a texture or unit first).
+UNPACKED |= {"gl%s%sImage%dDEXT" % (pre, sub, d)
+             for pre in ("Texture", "MultiTex", "CompressedTexture", "CompressedMultiTex")
+             for sub in ("", "Sub") for d in (1, 2, 3)}
 
 # What may be called between glBegin and glEnd (OpenGL 2.1, 2.6.3); any
 # other command there is GL_INVALID_OPERATION.
@@ -253,6 +264,7 @@ class Command:
         # own rule of compiled commands applies), the names on its alias
         # chain (itself first), and whether a list refuses it.
         self.legacy = True
+        self.legacy_alias = False
         self.chain = [name]
         self.compile_refused = False
 
@@ -285,7 +297,11 @@ class Command:
             return False
         if self.compile_refused or any(a in HAND_RECORDED for a in self.chain):
             return True
-        return self.legacy or any(re.fullmatch(r, a) for a in self.chain for r in MESA_COMPILED)
+        # An alias shares its command's dispatch slot in Mesa, so an
+        # extension's name for a GL 1.x command (glBindTextureEXT) is
+        # compiled as that command is.
+        return self.legacy or self.legacy_alias or \
+            any(re.fullmatch(r, a) for a in self.chain for r in MESA_COMPILED)
 
 
 def tidy_type(text):
@@ -451,6 +467,9 @@ class Api:
             c.legacy = c.name in legacy or c.name in self.handled
             c.chain = self.alias_chain(c)
             c.compile_refused = any(a in COMPILE_REFUSED for a in c.chain)
+        for c in self.commands:
+            c.legacy_alias = any(a in self.by_name and self.by_name[a].legacy and self.by_name[a].compiled()
+                                 for a in c.chain[1:])
 
     def alias_chain(self, cmd):
         """cmd's name, then the names it aliases, in order."""
@@ -632,6 +651,29 @@ def recorder_name(api, cmd):
     return "lgl_dl_rec_" + (api.every[target].member if target else cmd.member)
 
 
+# The packed attribute commands: Mesa's lists check the type (and a
+# generic attribute's index) while compiling, raise the error at once and
+# record nothing.
+PACKED_ATTRIB = r"gl(Vertex|Normal|Color|SecondaryColor|TexCoord|MultiTexCoord|VertexAttrib)P[1-4]uiv?"
+
+
+def compile_check(cmd):
+    """C statements run before a compiled command is recorded: a check
+    Mesa's lists make at compile time, its error raised at once."""
+    if not re.fullmatch(PACKED_ATTRIB, cmd.name):
+        return ""
+    ok = "type == GL_INT_2_10_10_10_REV || type == GL_UNSIGNED_INT_2_10_10_10_REV"
+    if cmd.name.startswith("glVertexAttribP3"):
+        ok += " || type == GL_UNSIGNED_INT_10F_11F_11F_REV"
+    out = ("        if (!(%s)) {\n            lgl_state_error(&lgl_c->st, GL_INVALID_ENUM);\n"
+           "            %s\n        }\n" % (ok, ret_nothing(cmd)))
+    if cmd.name.startswith("glVertexAttribP"):
+        out += ("        if (!lgl_dl_attrib_index_ok(lgl_c, index)) {\n"
+                "            lgl_state_error(&lgl_c->st, GL_INVALID_VALUE);\n            %s\n        }\n"
+                % ret_nothing(cmd))
+    return out
+
+
 def entry_point(api, cmd):
     """The exported glName: recorded while a list is compiled, executed
     unless the list is GL_COMPILE."""
@@ -642,10 +684,10 @@ def entry_point(api, cmd):
                    "        lgl_state_error(&lgl_c->st, GL_INVALID_OPERATION); /* as Mesa's lists */\n"
                    "        %s\n    }\n" % ret_nothing(cmd))
     elif cmd.compiled():
-        out.append("    if (__builtin_expect(lgl_c->dl.compiling, 0)) {\n"
+        out.append("    if (__builtin_expect(lgl_c->dl.compiling, 0)) {\n%s"
                    "        %s(%s);\n"
                    "        if (!lgl_c->dl.execute)\n            %s\n    }\n"
-                   % (recorder_name(api, cmd), c_args(cmd), ret_nothing(cmd)))
+                   % (compile_check(cmd), recorder_name(api, cmd), c_args(cmd), ret_nothing(cmd)))
     out.append("    %slgl_x_%s(%s);\n}\n\n" % (ret_prefix(cmd), cmd.member, c_args(cmd)))
     return "".join(out)
 

@@ -30,6 +30,22 @@ static inline bool lgl_api_outside_begin(lgl_context *c)
     return false;
 }
 
+/* Primitive restart and base vertex in lit indexed draws (draw_indexed.c):
+ * the backend's restart index when restart is on for `type`; a glEnable
+ * of a restart cap noted (until then no draw asks); a lit draw with a
+ * base vertex or restart drawn in runs of offset indices (true), or
+ * nothing done (false: the plain path draws it). */
+bool lgl_restart_index(lgl_context *c, GLenum type, GLuint *index);
+void lgl_restart_note(lgl_context *c, GLenum cap, bool on);
+bool lgl_draw_indexed_special(lgl_context *c, GLenum mode, GLsizei count, GLenum type, const void *indices,
+                              GLint base);
+
+/* Generic attribute array 0, when the backend has it enabled, stands in
+ * for the vertex array while a lit draw reads positions (take: false when
+ * litgl cannot read its form; give back after the draw). */
+bool lgl_generic0_take(lgl_context *c);
+void lgl_generic0_give_back(lgl_context *c);
+
 /* Primitive modes: GL 1.x's ten, and the adjacency modes and GL_PATCHES a
  * compatibility backend also draws (GL_PATCHES only with a tessellation
  * program: the backend judges). */

@@ -22,11 +22,14 @@ static const GLenum color_types[] = {GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNS
 static bool pointer(lgl_context *c, lgl_client_array *a, GLuint *buffer, GLint size, GLint min_size, GLint max_size,
                     GLenum type, const GLenum *types, GLsizei stride, const void *ptr)
 {
+    /* In Mesa's order: the stride, the type, then the size. */
     GLenum err = GL_NO_ERROR;
-    if (size < min_size || size > max_size || stride < 0)
+    if (stride < 0)
         err = GL_INVALID_VALUE;
     else if (!valid_type(type, types))
         err = GL_INVALID_ENUM;
+    else if (size < min_size || size > max_size)
+        err = GL_INVALID_VALUE;
     if (err == GL_NO_ERROR) {
         a->size = size;
         a->type = type;
@@ -113,6 +116,7 @@ static void client_state(GLenum cap, bool on)
     /* NV_primitive_restart's client state is the backend's alone: litgl's
      * display lists ask it when they record an indexed draw. */
     if (cap == GL_PRIMITIVE_RESTART_NV) {
+        lgl_restart_note(c, cap, on);
         (on ? c->gl.EnableClientState : c->gl.DisableClientState)(cap);
         return;
     }
@@ -293,8 +297,9 @@ static bool draw_route(lgl_context *c, GLenum err, bool *forward)
         *forward = lgl_api_settle(c, err);
         return false;
     }
-    if (lgl_vertex_lit(c) && c->st.vertex_array.enabled)
+    if (lgl_vertex_lit(c) && lgl_generic0_take(c) && c->st.vertex_array.enabled)
         return true;
+    lgl_generic0_give_back(c);
     *forward = true;
     atomic_fetch_add(&lgl_statistics.forwarded_draws, 1);
     return false;
@@ -313,6 +318,7 @@ void lgl_h_glDrawArrays(GLenum mode, GLint first, GLsizei count)
     }
     if (forward)
         c->gl.DrawArrays(mode, first, count);
+    lgl_generic0_give_back(c);
 }
 
 static GLenum elements_error(lgl_context *c, GLenum mode, GLsizei count, GLenum type)
@@ -327,10 +333,13 @@ void lgl_h_glDrawElements(GLenum mode, GLsizei count, GLenum type, const void *i
 {
     lgl_context *c = lgl_cur();
     bool forward;
-    if (draw_route(c, elements_error(c, mode, count, type), &forward))
-        locked_draw_elements(c, mode, count, type, indices);
-    else if (forward)
+    if (draw_route(c, elements_error(c, mode, count, type), &forward)) {
+        if (!lgl_draw_indexed_special(c, mode, count, type, indices, 0))
+            locked_draw_elements(c, mode, count, type, indices);
+    } else if (forward) {
         c->gl.DrawElements(mode, count, type, indices);
+    }
+    lgl_generic0_give_back(c);
 }
 
 /* The range is a promise about the indices; litgl reads them anyway, so a
@@ -343,10 +352,13 @@ void lgl_h_glDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei co
     GLenum err = c->st.in_begin ? GL_INVALID_OPERATION : end < start ? GL_INVALID_VALUE : GL_NO_ERROR;
     if (err == GL_NO_ERROR)
         err = elements_error(c, mode, count, type);
-    if (draw_route(c, err, &forward))
-        locked_draw_elements(c, mode, count, type, indices);
-    else if (forward)
+    if (draw_route(c, err, &forward)) {
+        if (!lgl_draw_indexed_special(c, mode, count, type, indices, 0))
+            locked_draw_elements(c, mode, count, type, indices);
+    } else if (forward) {
         LGL_FORWARD(c, DrawRangeElements, mode, start, end, count, type, indices);
+    }
+    lgl_generic0_give_back(c);
 }
 
 /* The multi-draws are their draws in order (OpenGL 2.1, 2.8). */
@@ -368,6 +380,7 @@ void lgl_h_glMultiDrawArrays(GLenum mode, const GLint *first, const GLsizei *cou
     }
     if (forward)
         LGL_FORWARD(c, MultiDrawArrays, mode, first, count, drawcount);
+    lgl_generic0_give_back(c);
 }
 
 void lgl_h_glMultiDrawElements(GLenum mode, const GLsizei *count, GLenum type, const void *const *indices,
@@ -385,7 +398,9 @@ void lgl_h_glMultiDrawElements(GLenum mode, const GLsizei *count, GLenum type, c
         return;
     }
     for (GLsizei d = 0; d < drawcount; d++)
-        locked_draw_elements(c, mode, count[d], type, indices[d]);
+        if (!lgl_draw_indexed_special(c, mode, count[d], type, indices[d], 0))
+            locked_draw_elements(c, mode, count[d], type, indices[d]);
+    lgl_generic0_give_back(c);
 }
 
 void lgl_h_glArrayElement(GLint i) { lgl_vertex_array_element(lgl_cur(), i); }

@@ -30,6 +30,7 @@ static void set_enable(GLenum cap, bool on)
         return;
     if (is_client_array(cap))
         lgl_state_client_state(&c->st, cap, on);
+    lgl_restart_note(c, cap, on);
     if (cap >= GL_TEXTURE_GEN_S && cap <= GL_TEXTURE_GEN_Q) {
         /* litgl's two-sided pass-through program cannot do texgen: it
          * needs to know when the program uses it. */

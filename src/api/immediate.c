@@ -22,9 +22,21 @@ static bool backend_begins_patches(lgl_context *c)
     return true;
 }
 
+/* Bypassed, while the backend compiles a GL_COMPILE list: glBegin and
+ * glEnd are the backend's alone, recorded into its list and judged by it;
+ * nothing begins for litgl (Mesa executes nothing of them either). */
+static bool backend_compiles_only(const lgl_context *c)
+{
+    return c->bypass && c->dl.backend_compile_only;
+}
+
 void lgl_h_glBegin(GLenum mode)
 {
     lgl_context *c = lgl_cur();
+    if (backend_compiles_only(c)) {
+        c->gl.Begin(mode);
+        return;
+    }
     if (!lgl_api_outside_begin(c))
         return;
     if (!lgl_valid_mode(mode)) {
@@ -40,6 +52,10 @@ void lgl_h_glBegin(GLenum mode)
 void lgl_h_glEnd(void)
 {
     lgl_context *c = lgl_cur();
+    if (backend_compiles_only(c) && !c->st.in_begin) {
+        c->gl.End();
+        return;
+    }
     if (!c->st.in_begin) {
         if (lgl_api_settle(c, GL_INVALID_OPERATION))
             c->gl.End();

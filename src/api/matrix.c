@@ -15,7 +15,7 @@ void lgl_h_glMatrixMode(GLenum mode)
 void lgl_h_glActiveTexture(GLenum texture)
 {
     lgl_context *c = lgl_cur();
-    if (check(c, lgl_state_active_texture(&c->st, texture)))
+    if (lgl_api_outside_begin(c) && check(c, lgl_state_active_texture(&c->st, texture)))
         c->gl.ActiveTexture(texture);
 }
 

@@ -42,6 +42,13 @@ typedef struct lgl_context {
     bool doomed;          /* destroyed while current: freed when released */
     bool ready;       /* limits queried and state initialised */
     bool bypass;      /* forward everything untouched */
+    bool restart_seen; /* primitive restart enabled once: lit indexed draws ask the backend */
+    bool generic0_seen; /* generic attribute array 0 enabled once: lit draws ask the backend */
+    struct lgl_generic0_swap { /* the vertex array, while generic array 0 stands in for it */
+        bool active;
+        lgl_client_array array;
+        GLuint buffer;
+    } generic0;
     enum lgl_precision precision;
     bool phong;       /* LITGL_SPECULAR: Phong's specular model (lgl_env.phong) */
     lgl_state st;

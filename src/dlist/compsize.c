@@ -183,10 +183,16 @@ size_t lgl_dl_compsize(lgl_context *c, unsigned command, unsigned param, const l
         return ((size_t)(a[2] - 1) * (size_t)a[1] + (size_t)(a[4] - 1) * (size_t)a[3] + k) * element_size(command);
     }
     case LGL_GL_TexImage1D: case LGL_GL_TexSubImage1D:
+    case LGL_GL_TextureImage1DEXT: case LGL_GL_TextureSubImage1DEXT:
+    case LGL_GL_MultiTexImage1DEXT: case LGL_GL_MultiTexSubImage1DEXT:
         return image_bytes(c, a[0], a[1], a[2], 1, 1);
     case LGL_GL_TexImage2D: case LGL_GL_TexSubImage2D: case LGL_GL_DrawPixels:
+    case LGL_GL_TextureImage2DEXT: case LGL_GL_TextureSubImage2DEXT:
+    case LGL_GL_MultiTexImage2DEXT: case LGL_GL_MultiTexSubImage2DEXT:
         return image_bytes(c, a[0], a[1], a[2], a[3], 1);
     case LGL_GL_TexImage3D: case LGL_GL_TexSubImage3D:
+    case LGL_GL_TextureImage3DEXT: case LGL_GL_TextureSubImage3DEXT:
+    case LGL_GL_MultiTexImage3DEXT: case LGL_GL_MultiTexSubImage3DEXT:
         return image_bytes(c, a[0], a[1], a[2], a[3], a[4]);
     case LGL_GL_Bitmap:
         return image_bytes(c, GL_COLOR_INDEX, GL_BITMAP, a[0], a[1], 1);

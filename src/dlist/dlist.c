@@ -197,6 +197,7 @@ bool lgl_dl_defer_bypass(lgl_context *c, bool on)
 static void end_bypass_deferral(lgl_context *c)
 {
     c->dl.backend_compiling = false;
+    c->dl.backend_compile_only = false;
     if (!c->dl.bypass_pending)
         return;
     c->dl.bypass_pending = false;
@@ -212,6 +213,7 @@ void lgl_h_glNewList(GLuint list, GLenum mode)
         GLint compiling = 0;
         c->gl.GetIntegerv(GL_LIST_INDEX, &compiling);
         c->dl.backend_compiling = compiling != 0;
+        c->dl.backend_compile_only = compiling != 0 && mode == GL_COMPILE;
         return;
     }
     GLenum err = GL_NO_ERROR;
@@ -508,6 +510,14 @@ void lgl_dl_rec_error(lgl_context *c, GLenum error)
     unsigned char *p = lgl_dl_append(c, LGL_DL_ERROR, sizeof error);
     if (p)
         memcpy(p, &error, sizeof error);
+}
+
+bool lgl_dl_attrib_index_ok(lgl_context *c, GLuint index)
+{
+    GLint max = 16;
+    if (!lgl_dl_backend_in_begin(c))
+        c->gl.GetIntegerv(GL_MAX_VERTEX_ATTRIBS, &max);
+    return index < (GLuint)max;
 }
 
 void lgl_dl_rec_draw_mark(lgl_context *c, bool begin)

@@ -51,6 +51,9 @@ typedef struct lgl_dl_state {
      * the backend) takes effect after glEndList: the list ends where it
      * began. */
     bool backend_compiling, bypass_pending, bypass_next;
+    /* Bypassed, the backend's list is GL_COMPILE: its glBegin begins no
+     * primitive litgl could be inside of. */
+    bool backend_compile_only;
     /* The current attributes before a replayed array draw. */
     float saved_color[4], saved_normal[3], saved_secondary[4];
     float saved_texcoord[8][4];
@@ -101,6 +104,9 @@ void lgl_dl_rec_error(struct lgl_context *c, GLenum error);
  * then, so an image command recorded there (GL_INVALID_OPERATION when it
  * runs) reads no pixel-store state and keeps no data. */
 bool lgl_dl_backend_in_begin(const struct lgl_context *c);
+/* A generic attribute index below the backend's GL_MAX_VERTEX_ATTRIBS. */
+bool lgl_dl_attrib_index_ok(struct lgl_context *c, GLuint index);
+
 /* Record the start or the end of one array draw (LGL_DL_DRAW_BEGIN/END). */
 void lgl_dl_rec_draw_mark(struct lgl_context *c, bool begin);
 void lgl_dl_replay_special(struct lgl_context *c, unsigned command, const unsigned char *data);

@@ -14,38 +14,6 @@
 #include "record_generic.h"
 #include "vertex_internal.h"
 
-/* The backend's restart index for indices of `type` when primitive restart
- * is on (GL 3.1, NV_primitive_restart client state, or the fixed index of
- * GL 4.3); false when it is off or the backend has none.  Asked of the
- * backend, which keeps this state; an error a backend without it gives is
- * litgl's and is dropped, one the program had pending kept. */
-static bool restart_index(lgl_context *c, GLenum type, GLuint *index)
-{
-    const lgl_gl_table *gl = &c->gl;
-    if (!gl->PrimitiveRestartIndex && !gl->PrimitiveRestartIndexNV)
-        return false;
-    /* Inside the backend's own glBegin (an unlit primitive) every query,
-     * glGetError too, is GL_INVALID_OPERATION: nothing can be asked, and
-     * the element is recorded as a vertex (piglit gl-1.0-beginend-coverage). */
-    if (lgl_dl_backend_in_begin(c))
-        return false;
-    GLenum pending = gl->GetError();
-    bool fixed = gl->IsEnabled(GL_PRIMITIVE_RESTART_FIXED_INDEX);
-    bool on = fixed || gl->IsEnabled(GL_PRIMITIVE_RESTART) || gl->IsEnabled(GL_PRIMITIVE_RESTART_NV);
-    GLint i = 0;
-    if (on && !fixed)
-        gl->GetIntegerv(GL_PRIMITIVE_RESTART_INDEX, &i);
-    while (gl->GetError() != GL_NO_ERROR) {
-    }
-    if (pending != GL_NO_ERROR)
-        lgl_state_error(&c->st, pending);
-    if (fixed)
-        *index = type == GL_UNSIGNED_BYTE ? 0xffu : type == GL_UNSIGNED_SHORT ? 0xffffu : 0xffffffffu;
-    else
-        *index = (GLuint)i;
-    return on;
-}
-
 static void record_element(lgl_context *c, const lgl_generic_set *g, GLint i)
 {
     const lgl_state *s = &c->st;
@@ -76,7 +44,7 @@ static void record_element(lgl_context *c, const lgl_generic_set *g, GLint i)
 void lgl_dl_rec_ArrayElement(lgl_context *c, GLint i)
 {
     GLuint restart;
-    if (i >= 0 && restart_index(c, GL_UNSIGNED_INT, &restart) && (GLuint)i == restart)
+    if (i >= 0 && lgl_restart_index(c, GL_UNSIGNED_INT, &restart) && (GLuint)i == restart)
         lgl_dl_rec_PrimitiveRestartNV(c);
     else {
         lgl_generic_set g;
@@ -88,8 +56,13 @@ void lgl_dl_rec_ArrayElement(lgl_context *c, GLint i)
 
 void lgl_dl_rec_DrawArrays(lgl_context *c, GLenum mode, GLint first, GLsizei count)
 {
+    /* Errors are raised when the list runs (as Mesa's lists). */
+    if (!lgl_valid_mode(mode)) {
+        lgl_dl_rec_error(c, GL_INVALID_ENUM);
+        return;
+    }
     if (count < 0 || first < 0) {
-        lgl_dl_rec_error(c, GL_INVALID_VALUE); /* raised when the list runs */
+        lgl_dl_rec_error(c, GL_INVALID_VALUE);
         return;
     }
     lgl_generic_set g;
@@ -103,22 +76,23 @@ void lgl_dl_rec_DrawArrays(lgl_context *c, GLenum mode, GLint first, GLsizei cou
     lgl_generic_end(&g);
 }
 
-static void record_elements(lgl_context *c, GLenum mode, GLsizei count, GLenum type, const void *indices,
-                            GLint basevertex)
+/* Mesa's lists judge the mode, then the index type, then the count; a bad
+ * type is GL_INVALID_VALUE there except in glDrawRangeElements (measured). */
+static void record_elements_as(lgl_context *c, GLenum mode, GLsizei count, GLenum type, const void *indices,
+                               GLint basevertex, GLenum bad_type)
 {
-    if (count < 0) {
-        lgl_dl_rec_error(c, GL_INVALID_VALUE);
-        return;
-    }
-    if (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT) {
-        lgl_dl_rec_error(c, GL_INVALID_ENUM);
+    GLenum err = !lgl_valid_mode(mode) ? GL_INVALID_ENUM
+                 : type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT ? bad_type
+                 : count < 0 ? GL_INVALID_VALUE : GL_NO_ERROR;
+    if (err != GL_NO_ERROR) {
+        lgl_dl_rec_error(c, err);
         return;
     }
     /* Indices in an element buffer are read from litgl's copy of it. */
     lgl_buffers_read_begin(c);
     const void *idx = lgl_index_source(c, type, (size_t)count, indices);
     GLuint restart = 0;
-    bool restarting = restart_index(c, type, &restart);
+    bool restarting = lgl_restart_index(c, type, &restart);
     lgl_generic_set g;
     lgl_generic_begin(c, &g);
     lgl_dl_rec_draw_mark(c, true);
@@ -134,6 +108,12 @@ static void record_elements(lgl_context *c, GLenum mode, GLsizei count, GLenum t
     lgl_dl_rec_draw_mark(c, false);
     lgl_generic_end(&g);
     lgl_buffers_read_end(c);
+}
+
+static void record_elements(lgl_context *c, GLenum mode, GLsizei count, GLenum type, const void *indices,
+                            GLint basevertex)
+{
+    record_elements_as(c, mode, count, type, indices, basevertex, GL_INVALID_VALUE);
 }
 
 void lgl_dl_rec_DrawElements(lgl_context *c, GLenum mode, GLsizei count, GLenum type, const void *indices)
@@ -159,7 +139,8 @@ void lgl_dl_rec_MultiDrawElementsBaseVertex(lgl_context *c, GLenum mode, const G
                                             const void *const *indices, GLsizei drawcount, const GLint *basevertex)
 {
     for (GLsizei d = 0; d < drawcount; d++)
-        record_elements(c, mode, count[d], type, indices[d], basevertex[d]);
+        if (count[d] > 0) /* Mesa's lists skip the others unjudged */
+            record_elements(c, mode, count[d], type, indices[d], basevertex[d]);
 }
 
 void lgl_dl_rec_DrawRangeElements(lgl_context *c, GLenum mode, GLuint start, GLuint end, GLsizei count,
@@ -167,21 +148,33 @@ void lgl_dl_rec_DrawRangeElements(lgl_context *c, GLenum mode, GLuint start, GLu
 {
     (void)start;
     (void)end;
-    record_elements(c, mode, count, type, indices, 0);
+    record_elements_as(c, mode, count, type, indices, 0, GL_INVALID_ENUM);
 }
 
 void lgl_dl_rec_MultiDrawArrays(lgl_context *c, GLenum mode, const GLint *first, const GLsizei *count,
                                 GLsizei drawcount)
 {
+    /* Mesa's lists judge the mode and every count first, then record
+     * the draws of some vertices only (measured). */
+    GLenum err = lgl_valid_mode(mode) ? GL_NO_ERROR : GL_INVALID_ENUM;
+    for (GLsizei d = 0; err == GL_NO_ERROR && d < drawcount; d++)
+        if (count[d] < 0)
+            err = GL_INVALID_VALUE;
+    if (err != GL_NO_ERROR) {
+        lgl_dl_rec_error(c, err);
+        return;
+    }
     for (GLsizei d = 0; d < drawcount; d++)
-        lgl_dl_rec_DrawArrays(c, mode, first[d], count[d]);
+        if (count[d] > 0)
+            lgl_dl_rec_DrawArrays(c, mode, first[d], count[d]);
 }
 
 void lgl_dl_rec_MultiDrawElements(lgl_context *c, GLenum mode, const GLsizei *count, GLenum type,
                                   const void *const *indices, GLsizei drawcount)
 {
     for (GLsizei d = 0; d < drawcount; d++)
-        record_elements(c, mode, count[d], type, indices[d], 0);
+        if (count[d] > 0) /* Mesa's lists skip the others unjudged */
+            record_elements(c, mode, count[d], type, indices[d], 0);
 }
 
 /* glPrimitiveRestartNV: inside litgl's glBegin/glEnd the primitive ends

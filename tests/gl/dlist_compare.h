@@ -82,6 +82,9 @@ static inline int dc_compare(const char *name, dc_scenario fn)
     dc_run(fn, false, &ours);
     dc_run(fn, true, &mesa);
     int bad = 0;
+    /* DC_DUMP=1 lists every value of both runs (for a failure's story). */
+    for (int i = 0; getenv("DC_DUMP") && i < ours.n && i < mesa.n; i++)
+        printf("  %s [%d]: litgl %g, Mesa %g\n", ours.what[i], i, ours.v[i], mesa.v[i]);
     if (ours.n != mesa.n) {
         fprintf(stderr, "FAIL %s: %d values under litgl, %d with Mesa\n", name, ours.n, mesa.n);
         return 1;

@@ -5,7 +5,7 @@ gl_harness = static_library('gl_harness', 'harness.c',
 
 gl_test_deps = [litgl_dep, light_dep, lit_state_dep.partial_dependency(includes: true), osmesa_dep, m_dep]
 
-foreach t : ['parity', 'state', 'departures', 'dlist', 'attrib', 'pixels', 'sources', 'immediate', 'raster', 'eval', 'client_attrib', 'twoside', 'buffer_writes', 'dlist_pbo', 'leniency', 'dlist_commands', 'dlist_draws', 'setters']
+foreach t : ['parity', 'state', 'departures', 'dlist', 'attrib', 'pixels', 'sources', 'immediate', 'raster', 'eval', 'client_attrib', 'twoside', 'buffer_writes', 'dlist_pbo', 'leniency', 'dlist_commands', 'dlist_draws', 'setters', 'lit_draws']
   exe = executable('test_' + t, 'test_' + t + '.c',
     link_with: gl_harness,
     dependencies: gl_test_deps)
@@ -41,3 +41,29 @@ test('adaptive', test_adaptive, suite: ['gl', 'refine'], timeout: 300)
 test_phong_gl = executable('test_phong', 'test_phong.c', link_with: gl_harness, dependencies: gl_test_deps)
 test('phong-default', test_phong_gl, args: ['blinn'], suite: 'gl', env: ['LITGL_SPECULAR=', 'LITGL_BYPASS='])
 test('phong-env', test_phong_gl, args: ['phong'], suite: 'gl', env: ['LITGL_SPECULAR=phong', 'LITGL_BYPASS='])
+
+# Every exported command inside a display list being compiled, on OSMesa
+# alone, under litgl and under LITGL_BYPASS: the same errors at once, at
+# glEndList and at glCallList in every case (compile_probe.c).
+compile_probe_calls = custom_target('compile_probe_calls',
+  input: [files('gen_compile_probe.py'), gl_registry, api_exports_txt],
+  output: 'compile_probe_calls.c',
+  command: [python, '@INPUT0@', '--registry', '@INPUT1@', '--exports', '@INPUT2@', '--out', '@OUTPUT@'])
+compile_probe_litgl = executable('compile-probe-litgl', 'compile_probe.c', compile_probe_calls,
+  dependencies: [litgl_dep, osmesa_dep])
+compile_probe_mesa = executable('compile-probe-mesa', 'compile_probe.c', compile_probe_calls,
+  dependencies: [osmesa_dep])
+# The whole table (7400 cases, 3 runs: minutes; suite audit), and in the
+# gl suite the commands of issue 15's gaps: the direct-state-access and
+# compressed texture images, aliases of GL 1.x commands, packed
+# attributes, array draws, glActiveTexture.
+compile_probe_args = [files('compare_compile_probe.py'), '--mesa', compile_probe_mesa,
+  '--litgl', compile_probe_litgl, '--known', files('compile_probe_known.txt')]
+test('compile-probe', python,
+  args: compile_probe_args + ['--save', meson.current_build_dir() / 'compile-probe'],
+  suite: 'audit', timeout: 3600)
+test('compile-probe-gaps', python,
+  args: compile_probe_args + ['--only', 'glTextureImage,glTextureSubImage,glMultiTex,glCompressed,glCopyTex,' +
+    'glCopyMultiTex,glBindTextureEXT,glBlend,glColorP,glVertexAttribP,glDraw,glMultiDraw,glActiveTexture,' +
+    'glWindowPos,glPointParameter,glNamedProgramString,glColorPointer,glVertexPointer'],
+  suite: 'gl', timeout: 900)

@@ -246,6 +246,143 @@ static void s_copy_buffer(dc_result *r)
     glDeleteBuffers(2, b);
 }
 
+/* EXT_direct_state_access's texture image commands are compiled (Mesa's
+ * lists hold them, their pixels copied at compile time), plain,
+ * multi-texture, compressed and copied forms alike. */
+static void s_dsa_texture_images(dc_result *r)
+{
+    PROC(PFNGLTEXTUREIMAGE2DEXTPROC, glTextureImage2DEXT);
+    PROC(PFNGLTEXTURESUBIMAGE2DEXTPROC, glTextureSubImage2DEXT);
+    PROC(PFNGLMULTITEXIMAGE2DEXTPROC, glMultiTexImage2DEXT);
+    PROC(PFNGLCOPYTEXTURESUBIMAGE2DEXTPROC, glCopyTextureSubImage2DEXT);
+    PROC(PFNGLCOMPRESSEDTEXTUREIMAGE2DEXTPROC, glCompressedTextureImage2DEXT);
+    GLuint tex[3];
+    glGenTextures(3, tex);
+    glBindTexture(GL_TEXTURE_2D, tex[0]);
+    glBindTexture(GL_TEXTURE_2D, tex[1]);
+    glBindTexture(GL_TEXTURE_2D, tex[2]);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    GLubyte px[4 * 4 * 4];
+    for (int i = 0; i < (int)sizeof px; i++)
+        px[i] = (GLubyte)(i * 7);
+    /* One 4x4 DXT1 block (S3TC is advertised by llvmpipe): 8 bytes. */
+    static const GLubyte dxt1[8] = {0x00, 0xf8, 0x1f, 0x00, 0x55, 0x55, 0x55, 0x55};
+    glClearColor(0.2f, 0.4f, 0.6f, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glNewList(1, GL_COMPILE);
+    glTextureImage2DEXT_(tex[0], GL_TEXTURE_2D, 0, GL_RGBA8, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    glTextureSubImage2DEXT_(tex[0], GL_TEXTURE_2D, 0, 1, 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px + 60);
+    glMultiTexImage2DEXT_(GL_TEXTURE1, GL_TEXTURE_2D, 0, GL_RGBA8, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    glCompressedTextureImage2DEXT_(tex[1], GL_TEXTURE_2D, 0, GL_COMPRESSED_RGB_S3TC_DXT1_EXT, 4, 4, 0,
+                                   sizeof dxt1, dxt1);
+    glCopyTextureSubImage2DEXT_(tex[0], GL_TEXTURE_2D, 0, 2, 2, 0, 0, 1, 1);
+    glEndList();
+    dc_error(r, "compile error");
+    for (int i = 0; i < (int)sizeof px; i++)
+        px[i] = 0; /* the list holds its own copy */
+    GLint w = -1;
+    glBindTexture(GL_TEXTURE_2D, tex[0]);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &w);
+    dc_put(r, "texture width after compile", w);
+    glCallList(1);
+    dc_error(r, "call error");
+    GLubyte got[4 * 4 * 4];
+    memset(got, 9, sizeof got);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, got);
+    for (int i = 0; i < (int)sizeof got; i++)
+        dc_put(r, "texture texel after call", got[i]);
+    glBindTexture(GL_TEXTURE_2D, tex[1]);
+    GLint compressed = -1;
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_COMPRESSED, &compressed);
+    dc_put(r, "compressed after call", compressed);
+    glActiveTexture(GL_TEXTURE1);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &w);
+    dc_put(r, "unit 1 width after call", w);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glDeleteTextures(3, tex);
+    dc_error(r, "error");
+}
+
+/* glMultiDrawArraysIndirectCount and its elements form in a list. */
+static void s_indirect_count(dc_result *r)
+{
+    PROC(PFNGLMULTIDRAWARRAYSINDIRECTCOUNTPROC, glMultiDrawArraysIndirectCount);
+    PROC(PFNGLMULTIDRAWELEMENTSINDIRECTCOUNTPROC, glMultiDrawElementsIndirectCount);
+    static const GLuint arrays_cmd[4] = {4, 1, 0, 0}, elements_cmd[5] = {4, 1, 0, 0, 0}, count[1] = {1};
+    static const GLubyte idx[4] = {0, 1, 2, 3};
+    GLuint b[4];
+    glGenBuffers(4, b);
+    glBindBuffer(GL_DRAW_INDIRECT_BUFFER, b[0]);
+    glBufferData(GL_DRAW_INDIRECT_BUFFER, sizeof arrays_cmd, arrays_cmd, GL_STATIC_DRAW);
+    glBindBuffer(GL_PARAMETER_BUFFER, b[1]);
+    glBufferData(GL_PARAMETER_BUFFER, sizeof count, count, GL_STATIC_DRAW);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, b[2]);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, sizeof idx, idx, GL_STATIC_DRAW);
+    glVertexPointer(2, GL_FLOAT, 0, quad_verts);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glColor3f(1, 0.5f, 0);
+    for (int pass = 0; pass < 2; pass++) {
+        if (pass == 1) {
+            glBindBuffer(GL_DRAW_INDIRECT_BUFFER, b[3]);
+            glBufferData(GL_DRAW_INDIRECT_BUFFER, sizeof elements_cmd, elements_cmd, GL_STATIC_DRAW);
+        }
+        glClear(GL_COLOR_BUFFER_BIT);
+        glNewList(1, GL_COMPILE);
+        if (pass == 0)
+            glMultiDrawArraysIndirectCount_(GL_TRIANGLE_FAN, NULL, 0, 1, 0);
+        else
+            glMultiDrawElementsIndirectCount_(GL_TRIANGLE_FAN, GL_UNSIGNED_BYTE, NULL, 0, 1, 0);
+        glEndList();
+        dc_error(r, "compile error");
+        dc_pixel(r, "after compile", DC_W / 2, DC_H / 2);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glCallList(1);
+        dc_error(r, "call error");
+        dc_pixel(r, "after call", DC_W / 2, DC_H / 2);
+    }
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glBindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);
+    glBindBuffer(GL_PARAMETER_BUFFER, 0);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+    glDeleteBuffers(4, b);
+    dc_error(r, "error");
+}
+
+/* piglit !opengl 3.0@attribs: glVertexAttribI* in a list set the current
+ * integer attribute when the list is called. */
+static void s_integer_attribs(dc_result *r)
+{
+    PROC(PFNGLVERTEXATTRIBI4IPROC, glVertexAttribI4i);
+    PROC(PFNGLVERTEXATTRIBI4UIVPROC, glVertexAttribI4uiv);
+    PROC(PFNGLVERTEXATTRIBI2IPROC, glVertexAttribI2i);
+    PROC(PFNGLGETVERTEXATTRIBIIVPROC, glGetVertexAttribIiv);
+    PROC(PFNGLGETVERTEXATTRIBIUIVPROC, glGetVertexAttribIuiv);
+    static const GLuint uv[4] = {4000000000u, 5, 6, 7};
+    glNewList(1, GL_COMPILE);
+    glVertexAttribI4i_(1, -1, 2, -3, 4);
+    glVertexAttribI4uiv_(2, uv);
+    glVertexAttribI2i_(3, 11, -12);
+    glEndList();
+    dc_error(r, "compile error");
+    GLint iv[4] = {9, 9, 9, 9};
+    glGetVertexAttribIiv_(1, GL_CURRENT_VERTEX_ATTRIB, iv);
+    dc_put(r, "attrib 1 x after compile", iv[0]);
+    glCallList(1);
+    dc_error(r, "call error");
+    glGetVertexAttribIiv_(1, GL_CURRENT_VERTEX_ATTRIB, iv);
+    for (int k = 0; k < 4; k++)
+        dc_put(r, "attrib 1 after call", iv[k]);
+    GLuint u[4] = {9, 9, 9, 9};
+    glGetVertexAttribIuiv_(2, GL_CURRENT_VERTEX_ATTRIB, u);
+    for (int k = 0; k < 4; k++)
+        dc_put(r, "attrib 2 after call", u[k]);
+    glGetVertexAttribIiv_(3, GL_CURRENT_VERTEX_ATTRIB, iv);
+    for (int k = 0; k < 4; k++)
+        dc_put(r, "attrib 3 after call", iv[k]);
+    dc_error(r, "error");
+}
+
 int main(int argc, char **argv)
 {
     dc_only = argc > 1 ? argv[1] : NULL;
@@ -258,5 +395,8 @@ int main(int argc, char **argv)
     bad += dc_compare("instanced draws", s_instanced);
     bad += dc_compare("multi-mode draws", s_multimode);
     bad += dc_compare("copy buffer", s_copy_buffer);
+    bad += dc_compare("direct-state-access texture images", s_dsa_texture_images);
+    bad += dc_compare("indirect count draws", s_indirect_count);
+    bad += dc_compare("integer attributes", s_integer_attribs);
     return bad ? 1 : 0;
 }

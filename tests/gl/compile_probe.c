@@ -1,0 +1,133 @@
+/* compile_probe: every command litgl exports, called in a display list
+ * being compiled (GL_COMPILE), once between glBegin and glEnd of the list
+ * and once outside, with all-zero and all-one arguments (pointers to a
+ * zeroed buffer).  One line per case: the errors GL raised at once, at
+ * glEndList and when the list is called, or how the case died.
+ *
+ * Built twice: linked to litgl ahead of OSMesa, and to OSMesa alone.
+ * compare_compile_probe.py runs both (litgl also under LITGL_BYPASS) and
+ * reports every case whose line differs: a command litgl runs at once
+ * where Mesa compiles it, or compiles where Mesa runs it, or judges
+ * differently, shows as different errors.
+ *
+ * Each case runs in a fresh context, so a command that runs at once
+ * cannot leak state into the next case; a crash or a hang (20 s) ends
+ * the process, and the driver runs it again from the next case.
+ *
+ * Usage: compile-probe [--only PREFIX,...] [--start CASE] [--list]
+ * (--list names the cases instead of running them)
+ * Output: one line a case, "CASE NAME KIND NOW END CALL" (KIND list0,
+ * list1, begin0, begin1: outside or inside glBegin, all-zero or all-one
+ * arguments). */
+#define _POSIX_C_SOURCE 200809L
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/osmesa.h>
+#include <signal.h>
+#include <stdbool.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "compile_probe.h"
+
+enum { W = 8, H = 8, SCRATCH = 1 << 20 };
+
+static unsigned char scratch[SCRATCH] __attribute__((aligned(64)));
+
+typedef struct probe_case {
+    const char *name;
+    bool in_begin;
+    long i;
+    double f;
+} probe_case;
+
+static const probe_case cases[] = {
+    {"list0", false, 0, 0.0},
+    {"list1", false, 1, 1.0},
+    {"begin0", true, 0, 0.0},
+    {"begin1", true, 1, 1.0},
+};
+
+/* The case in this (child) process: the three errors, as text. */
+static void run_case(const probe_command *cmd, void *fn, const probe_case *pc, char *out, size_t n)
+{
+    glNewList(1, GL_COMPILE);
+    if (pc->in_begin)
+        glBegin(GL_POINTS);
+    cmd->call(fn, pc->i, pc->f, scratch);
+    GLenum now = glGetError();
+    if (pc->in_begin)
+        glEnd();
+    glEndList();
+    GLenum at_end = glGetError();
+    glCallList(1);
+    GLenum at_call = glGetError();
+    snprintf(out, n, "0x%04x 0x%04x 0x%04x", now, at_end, at_call);
+}
+
+/* Runs the case in a fresh context and prints its line.  A context is
+ * cheap next to a fork of a process holding llvmpipe; a case that crashes
+ * or hangs ends the process, and the driver starts it again after it. */
+static void probe(int index, const probe_command *cmd, const probe_case *pc)
+{
+    void *fn = (void *)OSMesaGetProcAddress(cmd->name);
+    if (!fn) {
+        printf("%d %s %s no-address\n", index, cmd->name, pc->name);
+        return;
+    }
+    static unsigned char buffer[W * H * 4];
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
+    if (!ctx || !OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, W, H)) {
+        fprintf(stderr, "cannot create an OSMesa context\n");
+        exit(2);
+    }
+    memset(scratch, 0, sizeof scratch);
+    alarm(20);
+    char line[128];
+    run_case(cmd, fn, pc, line, sizeof line);
+    alarm(0);
+    printf("%d %s %s %s\n", index, cmd->name, pc->name, line);
+    fflush(stdout);
+    OSMesaMakeCurrent(NULL, NULL, GL_UNSIGNED_BYTE, 0, 0);
+    OSMesaDestroyContext(ctx);
+}
+
+/* True when name starts with one of the comma-separated prefixes. */
+static bool selected(const char *only, const char *name)
+{
+    while (only && *only) {
+        size_t n = strcspn(only, ",");
+        if (n && strncmp(only, name, n) == 0)
+            return true;
+        only += n + (only[n] == ',');
+    }
+    return only == NULL;
+}
+
+int main(int argc, char **argv)
+{
+    const char *only = NULL;
+    int first = 0;
+    bool list = false;
+    for (int a = 1; a < argc; a++) {
+        if (strcmp(argv[a], "--list") == 0)
+            list = true;
+        else if (strcmp(argv[a], "--only") == 0 && a + 1 < argc)
+            only = argv[++a];
+        else if (strcmp(argv[a], "--start") == 0 && a + 1 < argc)
+            first = atoi(argv[++a]);
+    }
+    const int ncases = (int)(sizeof cases / sizeof cases[0]);
+    for (int k = 0; k < probe_command_count; k++) {
+        if (!selected(only, probe_commands[k].name))
+            continue;
+        for (int j = 0; j < ncases; j++)
+            if (k * ncases + j >= first && list)
+                printf("%d %s %s\n", k * ncases + j, probe_commands[k].name, cases[j].name);
+            else if (k * ncases + j >= first)
+                probe(k * ncases + j, &probe_commands[k], &cases[j]);
+    }
+    return 0;
+}
