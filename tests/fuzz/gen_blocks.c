@@ -357,7 +357,10 @@ static void gen_map(fz_gen *g, bool two)
     c->f[3] = fz_chance(g, 95) ? c->f[2] + fz_range(g, 0.5, 2) : c->f[2];
     int vorder = map_order(g, 2), uorder = map_order(g, two ? 2 : 1);
     int vstride = fz_chance(g, 95) ? t->k + fz_below(g, 2) : t->k - 1;
-    int ustride = fz_chance(g, 95) ? (two ? vorder * vstride : t->k) + fz_below(g, 2) : t->k - 1;
+    /* vorder * vstride in 64 bits: a hostile order overflowed int (UBSan) */
+    int64_t across = (int64_t)vorder * vstride;
+    int row = across > INT_MAX - 1 ? INT_MAX - 1 : across < INT_MIN ? INT_MIN : (int)across;
+    int ustride = fz_chance(g, 95) ? (two ? row : t->k) + fz_below(g, 2) : t->k - 1;
     bool ok = uorder >= 1 && uorder <= 30 && ustride >= t->k && (!two || (vorder >= 1 && vorder <= 30 && vstride >= t->k));
     size_t values = 8;
     if (ok)
