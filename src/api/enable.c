@@ -114,8 +114,8 @@ void lgl_h_glGetIntegerv(GLenum pname, GLint *data)
     double v;
     if (!lgl_api_outside_begin(c))
         return;
-    if (own_answer(c, pname, &v))
-        data[0] = (GLint)v;
+    if (own_answer(c, pname, &v)) /* unsigned state (glListBase) keeps its bits, as Mesa */
+        data[0] = v >= 2147483648.0 && v < 4294967296.0 ? (GLint)(GLuint)v : lgl_trunc_to_int(v);
     else
         c->gl.GetIntegerv(pname, data);
 }

@@ -263,8 +263,26 @@ static void pointer_type_before_size(void)
     get_error();
 }
 
+/* fuzz long run (UBSan, seeds 100000+): glGetIntegerv(GL_LIST_BASE)
+ * after glListBase(0xfffffff0) converted 4.29e9 to int (undefined);
+ * Mesa answers the bits, -16. */
+static GLint list_base;
+
+static void list_base_bits(void)
+{
+    glListBase(0xfffffff0u);
+    glGetIntegerv(GL_LIST_BASE, &list_base);
+    get_error();
+}
+
 int main(void)
 {
+    static const GLenum none[] = {GL_NO_ERROR};
+    check("list-base-bits", list_base_bits, none, 1);
+    if (list_base != -16) {
+        failures++;
+        fprintf(stderr, "FAIL list-base-bits: %d, expected -16\n", list_base);
+    }
     static const GLenum type_first[] = {GL_INVALID_ENUM, GL_INVALID_ENUM, GL_INVALID_ENUM, GL_INVALID_VALUE};
     check("pointer-type-before-size", pointer_type_before_size, type_first, 4);
     static const GLenum unbound_first[] = {GL_INVALID_OPERATION, GL_INVALID_OPERATION, GL_INVALID_VALUE,
