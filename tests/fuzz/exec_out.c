@@ -190,7 +190,8 @@ static void emit_program(FILE *out, const fz_seq *s, const unsigned char *keep)
             "\nint main(void)\n{\n"
             "    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);\n"
             "    if (!ctx || !OSMesaMakeCurrent(ctx, fz_pixels, GL_UNSIGNED_BYTE, %d, %d))\n"
-            "        return 2;\n",
+            "        return 2;\n"
+            "    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);\n",
             FZ_W, FZ_H);
     fz_x x = {NULL, out, 0};
     for (size_t k = 0; k < s->n; k++) {
@@ -245,6 +246,11 @@ void fz_execute(const fz_seq *s, const unsigned char *keep, FILE *obs, FILE *emi
         fprintf(stderr, "fuzz: no OSMesa context\n");
         exit(2);
     }
+    /* GL leaves a new framebuffer's contents undefined, and Mesa's depth
+     * buffer is heap memory it never clears: a depth-tested draw would
+     * then compare against whatever the allocator left (zeros from fresh
+     * pages, 0xbe under ASan's malloc fill). */
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     fz_x x = {obs, NULL, 0};
     bool profile = getenv("FUZZ_PROFILE") != NULL, trace = getenv("FUZZ_TRACE") != NULL;
     static double spent[OP_COUNT];

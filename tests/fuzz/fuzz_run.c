@@ -251,7 +251,14 @@ static void find_executors(fz_runner *r, const char *argv0)
     if (slash)
         *slash = 0;
     snprintf(r->litgl, sizeof r->litgl, "%s/fuzz-exec-litgl", self);
-    snprintf(r->mesa, sizeof r->mesa, "%s/fuzz-exec-mesa", self);
+    /* The reference may come from another build: under the sanitizers,
+     * Mesa alone reports its own heap errors on almost every sequence (the
+     * interceptors see them), which would make every sequence a skip. */
+    const char *reference = getenv("LITGL_FUZZ_REFERENCE");
+    if (reference && *reference)
+        snprintf(r->mesa, sizeof r->mesa, "%s", reference);
+    else
+        snprintf(r->mesa, sizeof r->mesa, "%s/fuzz-exec-mesa", self);
 }
 
 int main(int argc, char **argv)
@@ -356,5 +363,10 @@ int main(int argc, char **argv)
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", r.tmp);
     if (system(cmd) != 0)
         fprintf(stderr, "fuzz-run: could not remove %s\n", r.tmp);
+    if (skipped == sequences) {
+        /* Nothing was compared: a run that cannot fail is no pass. */
+        fprintf(stderr, "fuzz-run: every sequence was skipped (Mesa alone failed on each); nothing compared\n");
+        return 1;
+    }
     return failures ? 1 : 0;
 }
