@@ -149,6 +149,18 @@ static size_t next_record(const lgl_dlist *l, size_t at)
     return at + 8 + ((head[1] + 7) & ~(size_t)7);
 }
 
+/* The offset of the first glEnd record after `at`, or l->size. */
+static size_t block_end(const lgl_dlist *l, size_t at)
+{
+    for (; at < l->size; at = next_record(l, at)) {
+        uint32_t command;
+        memcpy(&command, l->data + at, sizeof command);
+        if (command == LGL_GL_End)
+            return at;
+    }
+    return l->size;
+}
+
 static void replay(lgl_context *c, lgl_dlist *l)
 {
     size_t block = 0;
@@ -158,6 +170,19 @@ static void replay(lgl_context *c, lgl_dlist *l)
         lgl_dl_block *b = head[0] == LGL_GL_Begin ? lgl_dl_block_at(l->blocks, &block, at) : NULL;
         if (b && lgl_dl_block_run(c, l, b)) {
             at = lgl_dl_block_last(b); /* its glEnd record: the loop steps past it */
+            continue;
+        }
+        if (head[0] == LGL_GL_Begin && c->st.in_begin) {
+            /* The list's own glBegin/glEnd block called between the
+             * program's glBegin and glEnd: Mesa's list holds the block
+             * as a vertex node that begins a primitive, and such a node
+             * played inside glBegin is GL_INVALID_OPERATION and is
+             * skipped whole, its vertices and attributes with it; the
+             * program's primitive goes on. */
+            lgl_state_error(&c->st, GL_INVALID_OPERATION);
+            at = block_end(l, at);
+            if (at >= l->size)
+                break;
             continue;
         }
         if (head[0] == LGL_DL_DRAW_BEGIN && c->st.in_begin) {

@@ -5,7 +5,7 @@ gl_harness = static_library('gl_harness', 'harness.c',
 
 gl_test_deps = [litgl_dep, light_dep, lit_state_dep.partial_dependency(includes: true), osmesa_dep, m_dep]
 
-foreach t : ['parity', 'state', 'departures', 'dlist', 'attrib', 'pixels', 'sources', 'immediate', 'raster', 'eval', 'client_attrib', 'twoside', 'buffer_writes', 'dlist_pbo', 'leniency', 'dlist_commands', 'dlist_draws', 'setters', 'dlist_blocks', 'lit_draws']
+foreach t : ['parity', 'state', 'departures', 'dlist', 'attrib', 'pixels', 'sources', 'immediate', 'raster', 'eval', 'client_attrib', 'twoside', 'buffer_writes', 'dlist_pbo', 'leniency', 'dlist_commands', 'dlist_draws', 'setters', 'dlist_blocks', 'lit_draws', 'dlist_nested_begin']
   exe = executable('test_' + t, 'test_' + t + '.c',
     link_with: gl_harness,
     dependencies: gl_test_deps)
@@ -71,3 +71,8 @@ test('compile-probe-gaps', python,
     'glCopyMultiTex,glBindTextureEXT,glBlend,glColorP,glVertexAttribP,glDraw,glMultiDraw,glActiveTexture,' +
     'glWindowPos,glPointParameter,glNamedProgramString,glColorPointer,glVertexPointer'],
   suite: 'gl', timeout: 900)
+# Known difference (issue 15): a list's glEnable called between the
+# program's glBegin and glEnd is executed by Mesa 22.3.6, refused by litgl.
+test('dlist_nested_begin-enable', executable('test_dlist_nested_begin_enable', 'test_dlist_nested_begin.c',
+  link_with: gl_harness, dependencies: gl_test_deps), args: ['glEnable in the list'], suite: 'gl',
+  should_fail: true, timeout: 300)
