@@ -164,6 +164,7 @@ static size_t block_end(const lgl_dlist *l, size_t at)
 static void replay(lgl_context *c, lgl_dlist *l)
 {
     size_t block = 0;
+    bool opened = false; /* inside a glBegin of this list's own */
     for (size_t at = 0; at < l->size; at = next_record(l, at)) {
         uint32_t head[2];
         memcpy(head, l->data + at, sizeof head);
@@ -172,13 +173,15 @@ static void replay(lgl_context *c, lgl_dlist *l)
             at = lgl_dl_block_last(b); /* its glEnd record: the loop steps past it */
             continue;
         }
-        if (head[0] == LGL_GL_Begin && c->st.in_begin) {
+        if (head[0] == LGL_GL_Begin && c->st.in_begin && !opened) {
             /* The list's own glBegin/glEnd block called between the
              * program's glBegin and glEnd: Mesa's list holds the block
              * as a vertex node that begins a primitive, and such a node
              * played inside glBegin is GL_INVALID_OPERATION and is
              * skipped whole, its vertices and attributes with it; the
-             * program's primitive goes on. */
+             * program's primitive goes on.  A second glBegin inside the
+             * list's own block is not this: Mesa compiled it as an error
+             * and the list's glEnd still ends the block. */
             lgl_state_error(&c->st, GL_INVALID_OPERATION);
             at = block_end(l, at);
             if (at >= l->size)
@@ -197,7 +200,12 @@ static void replay(lgl_context *c, lgl_dlist *l)
                 break;
             continue;
         }
+        bool was_in_begin = c->st.in_begin;
         lgl_dl_replay_record(c, head[0], l->data + at + 8);
+        if (head[0] == LGL_GL_Begin && !was_in_begin)
+            opened = c->st.in_begin;
+        else if (head[0] == LGL_GL_End)
+            opened = false;
     }
 }
 

@@ -69,7 +69,7 @@ test('compile-probe', python,
 test('compile-probe-gaps', python,
   args: compile_probe_args + ['--only', 'glTextureImage,glTextureSubImage,glMultiTex,glCompressed,glCopyTex,' +
     'glCopyMultiTex,glBindTextureEXT,glBlend,glColorP,glVertexAttribP,glDraw,glMultiDraw,glActiveTexture,' +
-    'glWindowPos,glPointParameter,glNamedProgramString,glColorPointer,glVertexPointer'],
+    'glWindowPos,glPointParameter,glNamedProgramString,glColorPointer,glVertexPointer,glBegin'],
   suite: 'gl', timeout: 900)
 # Known difference (issue 15): a list's glEnable called between the
 # program's glBegin and glEnd is executed by Mesa 22.3.6, refused by litgl.
