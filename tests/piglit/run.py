@@ -234,9 +234,9 @@ def mesa_results(tests, args, env, piglit_v, mesa_v):
         return (r is None or r["command"][1:-2] != t.command[1:]
                 or (r["result"] == "timeout" and r.get("timeout", 0) < args.timeout))
 
-    todo = [t for t in tests if stale(t)]
-    print(f"Mesa: {len(tests) - len(todo)} cached ({cache_path}), {len(todo)} to run", flush=True)
-    fresh = run_all(todo, args.bin, env, args.timeout, args.jobs, "mesa")
+    to_run = [t for t in tests if stale(t)]
+    print(f"Mesa: {len(tests) - len(to_run)} cached ({cache_path}), {len(to_run)} to run", flush=True)
+    fresh = run_all(to_run, args.bin, env, args.timeout, args.jobs, "mesa")
     cache.update(fresh)
     if fresh:
         tmp = cache_path + ".tmp"
