@@ -26,9 +26,15 @@ litgl_oracle = executable('litgl-oracle',
 # The quick conformance run: a subset of every part (sweep, extremes,
 # departures, scenes, oracle, report); fails on a broken threshold.  The
 # full run is `conformance/run --build BUILD` (see conformance/README.md).
+# Under the sanitizers (build-asan) the quick run and the contexts check run
+# on llvmpipe alone: litgl's code above the backend is the same for both
+# drivers, the plain build checks softpipe, and softpipe's contexts cost
+# 4-9 times more under ASan's allocator (a 10-seed sweep: 2.4 s CPU plain,
+# 10 s under ASan; llvmpipe 2.9 s and 7.8 s).
+conformance_backends = get_option('b_sanitize') == 'none' ? [] : ['--backends', 'llvmpipe']
 test('conformance-quick', python,
   args: [files('run'), '--quick', '--build', meson.project_build_root(),
-         '--out', meson.current_build_dir() / 'report-quick'],
+         '--out', meson.current_build_dir() / 'report-quick'] + conformance_backends,
   depends: [litgl_conform, litgl_oracle],
   suite: 'conformance',
   timeout: 600,
@@ -49,7 +55,7 @@ test('conformance-threshold-trips', python,
 # litgl-conform keeps its contexts and resets them between renders (render.c):
 # the answers must be those of a fresh context per render.
 test('conformance-contexts', python,
-  args: [files('run'), '--check-contexts', '--build', meson.project_build_root()],
+  args: [files('run'), '--check-contexts', '--build', meson.project_build_root()] + conformance_backends,
   depends: [litgl_conform],
   suite: 'conformance',
   timeout: 300,

@@ -34,7 +34,11 @@ def summary_rows(r):
     rows = []
     sw = r["sweep"]
 
+    backends = r.get("backends", ["llvmpipe", "softpipe"])
+
     def sweep_row(label, driver, key, thresholded=True):
+        if driver not in backends:  # not run (--backends): no row
+            return
         cases = [d[key] for d in sw[driver] if key in d]
         a = agg(cases)
         ok = a["max"] <= TOL if thresholded else None
@@ -51,7 +55,7 @@ def summary_rows(r):
     sweep_row("sweep: colour sum (separate specular), vs truth", "llvmpipe", "colorsum_vs_truth")
     sweep_row("sweep: Mesa llvmpipe vs truth (all, for the record)", "llvmpipe", "mesa_vs_truth", False)
     sweep_row("sweep: Mesa softpipe vs truth (all, for the record)", "softpipe", "mesa_vs_truth", False)
-    for driver in ("llvmpipe", "softpipe"):
+    for driver in backends:
         a = agg([by[driver]["litgl_vs_mesa"] for by in r["scenes"].values() if driver in by])
         rows.append(("scenes: litgl vs Mesa %s (per vertex)" % driver, a["cases"], a["count"], a["max"], mean(a),
                      within(a), "0", a["max"] <= TOL))

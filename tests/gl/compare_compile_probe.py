@@ -12,6 +12,10 @@ run again from the next case.
 
 Usage: compare_compile_probe.py --mesa PROBE --litgl PROBE [--only PREFIX,...]
        [--known FILE] [--save DIR]
+Under the sanitizers (tools/dev test) LITGL_PROBE_REFERENCE names the plain
+build's Mesa-alone probe, which gives the same answers: Mesa's contexts,
+one a case, cost some 40 times more under ASan's allocator, and only
+litgl's runs need checking there.
 Exit status 1 when some case differs (each is listed), except the known
 differences FILE names with their reasons ("NAME KIND RUN reason" a line;
 a known one that no longer differs is a failure too, so the list stays
@@ -82,7 +86,7 @@ def main():
     log = (lambda n: os.path.join(a.save, n + ".txt")) if a.save else (lambda n: None)
     if a.save:
         os.makedirs(a.save, exist_ok=True)
-    mesa = run(a.mesa, {}, a.only, log("mesa"))
+    mesa = run(os.environ.get("LITGL_PROBE_REFERENCE") or a.mesa, {}, a.only, log("mesa"))
     runs = [("litgl", run(a.litgl, {"LITGL_BYPASS": ""}, a.only, log("litgl"))),
             ("bypass", run(a.litgl, {"LITGL_BYPASS": "1"}, a.only, log("bypass")))]
     bad = mesa_crashes = 0
