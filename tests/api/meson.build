@@ -17,7 +17,9 @@ test('gen_api', python,
     '--registry', api_test_registry,
     '--handled', files('../../src/api/handled.txt'),
   ] + (is_variable('cc') ? ['--cc=' + ' '.join(cc.cmd_array())] : []),
-  suite: 'unit',
+  # Python and the compiler alone, nothing of the build: the sanitizer pass
+  # of tools/dev test leaves it out (--no-suite build-independent).
+  suite: ['unit', 'build-independent'],
   # The output for GL 4.6 and the backend's extensions is compiled twice.
   timeout: 600,
 )

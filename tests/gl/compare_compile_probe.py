@@ -13,9 +13,12 @@ run again from the next case.
 Usage: compare_compile_probe.py --mesa PROBE --litgl PROBE [--only PREFIX,...]
        [--known FILE] [--save DIR]
 Under the sanitizers (tools/dev test) LITGL_PROBE_REFERENCE names the plain
-build's Mesa-alone probe, which gives the same answers: Mesa's contexts,
-one a case, cost some 40 times more under ASan's allocator, and only
-litgl's runs need checking there.
+build's Mesa-alone probe, which gives the same answers, and only litgl's
+own run is compared: Mesa's contexts, one a case, cost some 20 times more
+under ASan's allocator (gaps: 4.9 CPU-s plain, 103 under ASan), and the
+bypass run (litgl forwarding every call) is compared in the plain pass;
+its path is under the sanitizers in every test that takes Mesa's answer
+through LITGL_BYPASS.
 Exit status 1 when some case differs (each is listed), except the known
 differences FILE names with their reasons ("NAME KIND RUN reason" a line;
 a known one that no longer differs is a failure too, so the list stays
@@ -86,9 +89,11 @@ def main():
     log = (lambda n: os.path.join(a.save, n + ".txt")) if a.save else (lambda n: None)
     if a.save:
         os.makedirs(a.save, exist_ok=True)
-    mesa = run(os.environ.get("LITGL_PROBE_REFERENCE") or a.mesa, {}, a.only, log("mesa"))
-    runs = [("litgl", run(a.litgl, {"LITGL_BYPASS": ""}, a.only, log("litgl"))),
-            ("bypass", run(a.litgl, {"LITGL_BYPASS": "1"}, a.only, log("bypass")))]
+    reference = os.environ.get("LITGL_PROBE_REFERENCE")
+    mesa = run(reference or a.mesa, {}, a.only, log("mesa"))
+    runs = [("litgl", run(a.litgl, {"LITGL_BYPASS": ""}, a.only, log("litgl")))]
+    if not reference:
+        runs.append(("bypass", run(a.litgl, {"LITGL_BYPASS": "1"}, a.only, log("bypass"))))
     bad = mesa_crashes = 0
     seen_known = set()
     selected = [p for p in (a.only or "").split(",") if p]
@@ -108,8 +113,9 @@ def main():
                 else:
                     bad += 1
                     print(what)
+    ran = {label for label, _ in runs}
     for k in sorted(known - seen_known):
-        if not selected or any(k[0].startswith(p) for p in selected):
+        if k[2] in ran and (not selected or any(k[0].startswith(p) for p in selected)):
             bad += 1
             print("STALE known difference %s %s %s: litgl now gives Mesa's answer" % k)
     print("%d cases; %d differ from Mesa alone (%d known, listed); %d cases crash Mesa alone, not compared"
