@@ -12,26 +12,47 @@ static bool valid_type(GLenum type, const GLenum *ok)
     return false;
 }
 
-static const GLenum position_types[] = {GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE, 0};
-static const GLenum normal_types[] = {GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE, 0};
+/* The types each pointer call takes, as Mesa 22.3's varray.c (with
+ * ARB_half_float_vertex and ARB_vertex_type_2_10_10_10_rev). */
+static const GLenum position_types[] = {GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE, GL_HALF_FLOAT,
+                                        GL_INT_2_10_10_10_REV, GL_UNSIGNED_INT_2_10_10_10_REV, 0};
+static const GLenum normal_types[] = {GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE, GL_HALF_FLOAT,
+                                      GL_INT_2_10_10_10_REV, GL_UNSIGNED_INT_2_10_10_10_REV, 0};
 static const GLenum color_types[] = {GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT,
-                                     GL_INT, GL_UNSIGNED_INT, GL_FLOAT, GL_DOUBLE, 0};
+                                     GL_INT, GL_UNSIGNED_INT, GL_FLOAT, GL_DOUBLE, GL_HALF_FLOAT,
+                                     GL_INT_2_10_10_10_REV, GL_UNSIGNED_INT_2_10_10_10_REV, 0};
+
+/* A max_size of BGRA_OR_4 also takes size GL_BGRA (colours, secondary
+ * colours: EXT_vertex_array_bgra). */
+enum { BGRA_OR_4 = 5 };
+
+static bool packed(GLenum type) { return type == GL_INT_2_10_10_10_REV || type == GL_UNSIGNED_INT_2_10_10_10_REV; }
+
+/* The format checks in Mesa's order: the type, GL_BGRA's type, the size,
+ * then a packed type's size (always 4). */
+static GLenum format_error(GLint size, GLint min_size, GLint max_size, GLenum type, const GLenum *types)
+{
+    if (!valid_type(type, types))
+        return GL_INVALID_ENUM;
+    if (max_size == BGRA_OR_4 && size == GL_BGRA)
+        return type == GL_UNSIGNED_BYTE || packed(type) ? GL_NO_ERROR : GL_INVALID_OPERATION;
+    if (size < min_size || size > (max_size > 4 ? 4 : max_size))
+        return GL_INVALID_VALUE;
+    if (packed(type) && size != 4)
+        return GL_INVALID_OPERATION;
+    return GL_NO_ERROR;
+}
 
 /* Validate and record one pointer call; true when it is to be forwarded.
  * The array buffer bound now goes with the pointer (*buffer). */
 static bool pointer(lgl_context *c, lgl_client_array *a, GLuint *buffer, GLint size, GLint min_size, GLint max_size,
                     GLenum type, const GLenum *types, GLsizei stride, const void *ptr)
 {
-    /* In Mesa's order: the stride, the type, then the size. */
-    GLenum err = GL_NO_ERROR;
-    if (stride < 0)
-        err = GL_INVALID_VALUE;
-    else if (!valid_type(type, types))
-        err = GL_INVALID_ENUM;
-    else if (size < min_size || size > max_size)
-        err = GL_INVALID_VALUE;
+    /* In Mesa's order: the stride, then the format. */
+    GLenum err = stride < 0 ? GL_INVALID_VALUE : format_error(size, min_size, max_size, type, types);
     if (err == GL_NO_ERROR) {
-        a->size = size;
+        a->bgra = size == GL_BGRA;
+        a->size = a->bgra ? 4 : size;
         a->type = type;
         a->stride = stride;
         a->ptr = ptr;
@@ -63,7 +84,7 @@ void lgl_h_glColorPointer(GLint size, GLenum type, GLsizei stride, const void *p
     lgl_context *c = lgl_cur();
     lgl_state *s = &c->st;
     if (lgl_api_outside_begin(c) &&
-        pointer(c, &s->color_array, &s->buffer_binding.color, size, 3, 4, type, color_types, stride, ptr))
+        pointer(c, &s->color_array, &s->buffer_binding.color, size, 3, BGRA_OR_4, type, color_types, stride, ptr))
         c->gl.ColorPointer(size, type, stride, ptr);
 }
 
@@ -72,7 +93,8 @@ void lgl_h_glSecondaryColorPointer(GLint size, GLenum type, GLsizei stride, cons
     lgl_context *c = lgl_cur();
     lgl_state *s = &c->st;
     if (lgl_api_outside_begin(c) &&
-        pointer(c, &s->secondary_array, &s->buffer_binding.secondary, size, 3, 3, type, color_types, stride, ptr))
+        pointer(c, &s->secondary_array, &s->buffer_binding.secondary, size, 3, BGRA_OR_4, type, color_types,
+                stride, ptr))
         c->gl.SecondaryColorPointer(size, type, stride, ptr);
 }
 
@@ -86,7 +108,7 @@ void lgl_h_glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const void
         c->gl.TexCoordPointer(size, type, stride, ptr);
 }
 
-static const GLenum fog_types[] = {GL_FLOAT, GL_DOUBLE, 0};
+static const GLenum fog_types[] = {GL_FLOAT, GL_DOUBLE, GL_HALF_FLOAT, 0};
 static const GLenum edge_types[] = {GL_UNSIGNED_BYTE, 0};
 
 void lgl_h_glFogCoordPointer(GLenum type, GLsizei stride, const void *ptr)
@@ -178,6 +200,7 @@ static void set_array(lgl_state *s, lgl_client_array *a, GLuint *buffer, bool on
     a->enabled = on;
     if (!on)
         return;
+    a->bgra = false;
     a->size = size;
     a->type = type;
     a->stride = stride;

@@ -71,7 +71,7 @@ static void restore_array(binder *b, GLenum cap, const lgl_client_array *a, GLui
                           void (APIENTRY *set)(GLint, GLenum, GLsizei, const void *))
 {
     bind_to(b, buffer);
-    set(a->size, a->type, a->stride, a->ptr);
+    set(a->bgra ? GL_BGRA : a->size, a->type, a->stride, a->ptr);
     set_client(b->gl, cap, a->enabled);
 }
 

@@ -1,7 +1,8 @@
 /* Array draws inside a display list: GL dereferences the arrays when the
  * list is compiled, so each element is recorded as the immediate-mode
  * calls it stands for (OpenGL 2.1, 2.8: "as if ArrayElement were called"),
- * reading arrays in buffer objects from litgl's copies.  An element equal
+ * reading arrays in buffer objects from litgl's copies, with the type
+ * quirks of Mesa's glArrayElement (lgl_fetch_array_element).  An element equal
  * to the restart index, with primitive restart on, is recorded as
  * glPrimitiveRestartNV; a base vertex is added to every index.  A draw's
  * records are marked (lgl_dl_rec_draw_mark) for the glBegin/glEnd rule and
@@ -21,23 +22,23 @@ static void record_element(lgl_context *c, const lgl_generic_set *g, GLint i)
     if (i < 0)
         return;
     lgl_generic_record(c, g, i, false);
-    if (s->normal_array.enabled && lgl_fetch_source_element(c, &s->normal_array, i, 3, true, v))
+    if (s->normal_array.enabled && lgl_fetch_array_element(c, &s->normal_array, i, 3, true, v))
         lgl_dl_rec_Normal3f(c, v[0], v[1], v[2]);
-    if (s->color_array.enabled && lgl_fetch_source_element(c, &s->color_array, i, 4, true, v))
+    if (s->color_array.enabled && lgl_fetch_array_element(c, &s->color_array, i, 4, true, v))
         lgl_dl_rec_Color4f(c, v[0], v[1], v[2], v[3]);
-    if (s->secondary_array.enabled && lgl_fetch_source_element(c, &s->secondary_array, i, 3, true, v))
+    if (s->secondary_array.enabled && lgl_fetch_array_element(c, &s->secondary_array, i, 3, true, v))
         lgl_dl_rec_SecondaryColor3f(c, v[0], v[1], v[2]);
-    if (s->fog_coord_array && lgl_fetch_source_element(c, &s->fog_coord_pointer, i, 1, false, v))
+    if (s->fog_coord_array && lgl_fetch_array_element(c, &s->fog_coord_pointer, i, 1, false, v))
         lgl_dl_rec_FogCoordf(c, v[0]);
-    if (s->edge_flag_array && lgl_fetch_source_element(c, &s->edge_flag_pointer, i, 1, false, v))
+    if (s->edge_flag_array && lgl_fetch_array_element(c, &s->edge_flag_pointer, i, 1, false, v))
         lgl_dl_rec_EdgeFlag(c, v[0] != 0.0f);
     for (int u = 0; u < s->limits.max_texture_coords; u++) {
-        if (s->texcoord_array[u].enabled && lgl_fetch_source_element(c, &s->texcoord_array[u], i, 4, false, v))
+        if (s->texcoord_array[u].enabled && lgl_fetch_array_element(c, &s->texcoord_array[u], i, 4, false, v))
             lgl_dl_rec_MultiTexCoord4f(c, GL_TEXTURE0 + (GLenum)u, v[0], v[1], v[2], v[3]);
     }
     if (lgl_generic_has_zero(g))
         lgl_generic_record(c, g, i, true);
-    else if (s->vertex_array.enabled && lgl_fetch_source_element(c, &s->vertex_array, i, 4, false, v))
+    else if (s->vertex_array.enabled && lgl_fetch_array_element(c, &s->vertex_array, i, 4, false, v))
         lgl_dl_rec_Vertex4f(c, v[0], v[1], v[2], v[3]);
 }
 

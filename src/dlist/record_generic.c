@@ -42,7 +42,7 @@ static void query_one(const lgl_gl_table *gl, GLuint i, lgl_generic_attrib *g)
     g->index = i;
     g->integer = integer != 0;
     g->normalized = normalized != 0;
-    g->array = (lgl_client_array){.enabled = true, .size = size == GL_BGRA ? 4 : size, .type = (GLenum)type,
+    g->array = (lgl_client_array){.enabled = true, .size = size == GL_BGRA ? 4 : size, .type = (GLenum)type, .bgra = size == GL_BGRA,
                                   .stride = stride, .ptr = ptr};
     g->copy = NULL;
     g->bytes = SIZE_MAX; /* client memory: the program vouches for it */
@@ -119,7 +119,7 @@ static bool fetch_integer(const lgl_generic_attrib *g, GLint i, GLint out[4])
 
 static bool fetch_float(const lgl_generic_attrib *g, GLint i, float out[4])
 {
-    size_t elem = lgl_type_size(g->array.type) * (size_t)g->array.size;
+    size_t elem = lgl_element_size(&g->array);
     size_t stride = g->array.stride ? (size_t)g->array.stride : elem;
     size_t at = (size_t)i * stride;
     if (!elem || !g->array.ptr || at > g->bytes || elem > g->bytes - at)

@@ -28,10 +28,11 @@ typedef struct lgl_mstack {
 /* A client vertex array as the program specified it. */
 typedef struct lgl_client_array {
     bool enabled;
-    GLint size;
+    GLint size;     /* 4 for GL_BGRA (then bgra is set) */
     GLenum type;
     GLsizei stride; /* as given (0 = tightly packed) */
     const void *ptr;
+    bool bgra; /* size GL_BGRA: components stored blue, green, red, alpha */
 } lgl_client_array;
 
 typedef struct lgl_limits {

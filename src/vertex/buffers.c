@@ -278,12 +278,12 @@ static const unsigned char *buffer_bytes(lgl_context *c, GLuint name, uintptr_t 
     return b->data + off;
 }
 
-bool lgl_array_source(lgl_context *c, const lgl_client_array *a, size_t count, lgl_client_array *out)
+/* lgl_array_source for a read from buffer `name` (0: client memory). */
+static bool source_in(lgl_context *c, const lgl_client_array *a, GLuint name, size_t count, lgl_client_array *out)
 {
     *out = *a;
-    size_t elem = lgl_type_size(a->type) * (size_t)a->size;
+    size_t elem = lgl_element_size(a);
     size_t stride = a->stride ? (size_t)a->stride : elem;
-    GLuint name = captured_buffer(&c->st, a);
     if (count == 0)
         return true;
     if (!name)
@@ -293,6 +293,11 @@ bool lgl_array_source(lgl_context *c, const lgl_client_array *a, size_t count, l
     const unsigned char *p = buffer_bytes(c, name, (uintptr_t)a->ptr, (count - 1) * stride + elem);
     out->ptr = p;
     return p != NULL;
+}
+
+bool lgl_array_source(lgl_context *c, const lgl_client_array *a, size_t count, lgl_client_array *out)
+{
+    return source_in(c, a, captured_buffer(&c->st, a), count, out);
 }
 
 const void *lgl_index_source(lgl_context *c, GLenum type, size_t count, const void *indices)
@@ -312,6 +317,34 @@ bool lgl_fetch_source_element(lgl_context *c, const lgl_client_array *a, GLint i
     lgl_client_array src;
     lgl_buffers_read_begin(c);
     bool ok = i >= 0 && lgl_array_source(c, a, (size_t)i + 1, &src);
+    if (ok)
+        lgl_fetch_element(&src, i, n, normalized, out);
+    lgl_buffers_read_end(c);
+    return ok;
+}
+
+/* Mesa 22.3's glArrayElement picks its reader by the type's low three
+ * bits (GL_DOUBLE apart), in the order GL_BYTE .. GL_FLOAT, GL_DOUBLE,
+ * and ignores GL_BGRA: a half float is read as an unsigned short, a
+ * GL_UNSIGNED_INT_2_10_10_10_REV element as four bytes, a
+ * GL_INT_2_10_10_10_REV one as doubles.  The element stride stays the
+ * array's own. */
+static lgl_client_array array_element_view(const lgl_client_array *a)
+{
+    static const GLenum by_low_bits[8] = {GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT,
+                                          GL_INT, GL_UNSIGNED_INT, GL_FLOAT, GL_DOUBLE};
+    lgl_client_array v = *a;
+    v.stride = a->stride ? a->stride : (GLsizei)lgl_element_size(a);
+    v.type = a->type == GL_DOUBLE ? GL_DOUBLE : by_low_bits[a->type & 7];
+    v.bgra = false;
+    return v;
+}
+
+bool lgl_fetch_array_element(lgl_context *c, const lgl_client_array *a, GLint i, int n, bool normalized, float out[4])
+{
+    lgl_client_array view = array_element_view(a), src;
+    lgl_buffers_read_begin(c);
+    bool ok = i >= 0 && source_in(c, &view, captured_buffer(&c->st, a), (size_t)i + 1, &src);
     if (ok)
         lgl_fetch_element(&src, i, n, normalized, out);
     lgl_buffers_read_end(c);

@@ -12,10 +12,60 @@ size_t lgl_type_size(GLenum type)
 {
     switch (type) {
     case GL_BYTE: case GL_UNSIGNED_BYTE: return 1;
-    case GL_SHORT: case GL_UNSIGNED_SHORT: return 2;
+    case GL_SHORT: case GL_UNSIGNED_SHORT: case GL_HALF_FLOAT: return 2;
     case GL_INT: case GL_UNSIGNED_INT: case GL_FLOAT: return 4;
     case GL_DOUBLE: return 8;
     default: return 0;
+    }
+}
+
+static bool packed_type(GLenum type)
+{
+    return type == GL_INT_2_10_10_10_REV || type == GL_UNSIGNED_INT_2_10_10_10_REV;
+}
+
+size_t lgl_element_size(const lgl_client_array *a)
+{
+    return packed_type(a->type) ? 4 : lgl_type_size(a->type) * (size_t)a->size;
+}
+
+/* IEEE half to float, denormals, infinities and NaNs kept (as Mesa's
+ * vertex fetch does). */
+static float half_to_float(uint16_t h)
+{
+    uint32_t sign = (uint32_t)(h & 0x8000u) << 16, exp = (h >> 10) & 0x1fu, man = h & 0x3ffu, bits;
+    if (exp == 0x1f) {
+        bits = sign | 0x7f800000u | (man << 13);
+    } else if (exp != 0) {
+        bits = sign | ((exp + 112u) << 23) | (man << 13);
+    } else {
+        float f = (float)man * (1.0f / 16777216.0f); /* man * 2^-24, exact */
+        memcpy(&bits, &f, 4);
+        bits |= sign;
+    }
+    float f;
+    memcpy(&f, &bits, 4);
+    return f;
+}
+
+/* One GL_[UNSIGNED_]INT_2_10_10_10_REV element: x in the low ten bits, w
+ * in the top two.  Normalized as Mesa's draw path does (GL 4.2's rule):
+ * unsigned c / (2^b - 1), signed max(c / (2^(b-1) - 1), -1). */
+static void read_packed(const unsigned char *p, GLenum type, bool normalized, float out[4])
+{
+    uint32_t v;
+    memcpy(&v, p, 4);
+    static const int bits[4] = {10, 10, 10, 2};
+    for (int k = 0, shift = 0; k < 4; shift += bits[k], k++) {
+        uint32_t u = (v >> shift) & ((1u << bits[k]) - 1u);
+        if (type == GL_UNSIGNED_INT_2_10_10_10_REV) {
+            out[k] = normalized ? (float)u / (float)((1u << bits[k]) - 1u) : (float)u;
+            continue;
+        }
+        int32_t half = 1 << (bits[k] - 1);
+        int32_t c = (int32_t)u >= half ? (int32_t)u - 2 * half : (int32_t)u;
+        float f = normalized ? (float)c / (float)(half - 1) : (float)c;
+        out[k] = f < -1.0f && normalized ? -1.0f : f;
     }
 }
 
@@ -61,6 +111,11 @@ static float read_component(const unsigned char *p, GLenum type, bool normalized
         double v;
         memcpy(&v, p, 8);
         return (float)v;
+    }
+    case GL_HALF_FLOAT: {
+        uint16_t v;
+        memcpy(&v, p, 2);
+        return half_to_float(v);
     }
     default:
         return 0.0f;
@@ -117,14 +172,40 @@ static size_t gather_float_sse(const unsigned char *base, size_t stride, size_t 
 }
 #endif
 
+/* Packed and GL_BGRA elements, one at a time: four components decoded,
+ * red and blue swapped back for GL_BGRA. */
+static void gather_reordered(const lgl_client_array *a, const unsigned char *base, size_t stride, size_t count,
+                             int have, bool normalized, float *const dst[])
+{
+    size_t tsize = lgl_type_size(a->type);
+    for (size_t i = 0; i < count; i++) {
+        const unsigned char *e = base + i * stride;
+        float v[4];
+        if (packed_type(a->type))
+            read_packed(e, a->type, normalized, v);
+        else
+            for (int k = 0; k < 4; k++)
+                v[k] = read_component(e + tsize * (size_t)k, a->type, normalized);
+        if (a->bgra) {
+            float b = v[0];
+            v[0] = v[2];
+            v[2] = b;
+        }
+        for (int k = 0; k < have; k++)
+            dst[k][i] = v[k];
+    }
+}
+
 void lgl_gather(const lgl_client_array *a, size_t first, size_t count, int ncomp, const float defaults[4],
                 bool normalized, float *const dst[])
 {
     size_t tsize = lgl_type_size(a->type);
-    size_t stride = a->stride ? (size_t)a->stride : tsize * (size_t)a->size;
+    size_t stride = a->stride ? (size_t)a->stride : lgl_element_size(a);
     int have = a->size < ncomp ? a->size : ncomp;
     const unsigned char *base = (const unsigned char *)a->ptr + first * stride;
-    if (a->type == GL_FLOAT && tsize) {
+    if (packed_type(a->type) || a->bgra) {
+        gather_reordered(a, base, stride, count, have, normalized, dst);
+    } else if (a->type == GL_FLOAT && tsize) {
         size_t i = 0;
 #ifdef __SSE2__
         /* the last vertex of the whole array may end after 4 * size bytes */

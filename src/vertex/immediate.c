@@ -310,18 +310,18 @@ void lgl_vertex_array_element(lgl_context *c, GLint i)
     if (i < 0)
         return;
     float v[4];
-    if (s->normal_array.enabled && lgl_fetch_source_element(c, &s->normal_array, i, 3, true, v))
+    if (s->normal_array.enabled && lgl_fetch_array_element(c, &s->normal_array, i, 3, true, v))
         memcpy(s->normal, v, 3 * sizeof(float));
-    if (s->color_array.enabled && lgl_fetch_source_element(c, &s->color_array, i, 4, true, v))
+    if (s->color_array.enabled && lgl_fetch_array_element(c, &s->color_array, i, 4, true, v))
         memcpy(s->color, v, 4 * sizeof(float));
-    if (s->secondary_array.enabled && lgl_fetch_source_element(c, &s->secondary_array, i, 3, true, v)) {
+    if (s->secondary_array.enabled && lgl_fetch_array_element(c, &s->secondary_array, i, 3, true, v)) {
         if (buffering)
             lgl_vertex_secondary_color(c, v);
         else
             memcpy(s->secondary, v, 3 * sizeof(float));
     }
     for (int u = 0; u < s->limits.max_texture_coords; u++) {
-        if (!s->texcoord_array[u].enabled || !lgl_fetch_source_element(c, &s->texcoord_array[u], i, 4, false, v))
+        if (!s->texcoord_array[u].enabled || !lgl_fetch_array_element(c, &s->texcoord_array[u], i, 4, false, v))
             continue;
         if (buffering)
             lgl_vertex_texcoord(c, u, v);
@@ -332,10 +332,10 @@ void lgl_vertex_array_element(lgl_context *c, GLint i)
         return;
     /* The backend's current fog coordinate and edge flag are its own;
      * litgl needs them only for the vertices it buffers. */
-    if (s->fog_coord_array && lgl_fetch_source_element(c, &s->fog_coord_pointer, i, 1, false, v))
+    if (s->fog_coord_array && lgl_fetch_array_element(c, &s->fog_coord_pointer, i, 1, false, v))
         lgl_vertex_fog_coord(c, v[0]);
-    if (s->edge_flag_array && lgl_fetch_source_element(c, &s->edge_flag_pointer, i, 1, false, v))
+    if (s->edge_flag_array && lgl_fetch_array_element(c, &s->edge_flag_pointer, i, 1, false, v))
         lgl_vertex_edge_flag(c, v[0] != 0.0f);
-    if (s->vertex_array.enabled && lgl_fetch_source_element(c, &s->vertex_array, i, 4, false, v))
+    if (s->vertex_array.enabled && lgl_fetch_array_element(c, &s->vertex_array, i, 4, false, v))
         lgl_vertex_vertex(c, v[0], v[1], v[2], v[3]);
 }

@@ -31,8 +31,9 @@ bool lgl_sparse_range(size_t count, unsigned lo, unsigned hi)
 
 static void read_element(const lgl_client_array *a, unsigned i, int n, bool normalized, float out[4])
 {
-    GLenum type = a->type ? a->type : GL_FLOAT;
-    size_t elem = lgl_type_size(type) * (size_t)a->size;
+    lgl_client_array at = *a;
+    at.type = a->type ? a->type : GL_FLOAT;
+    size_t elem = lgl_element_size(&at);
     size_t stride = a->stride ? (size_t)a->stride : elem;
     uint32_t off = (uint32_t)((uint64_t)i * stride);
     if ((uint64_t)off + elem > UINT32_MAX) {
@@ -42,8 +43,6 @@ static void read_element(const lgl_client_array *a, unsigned i, int n, bool norm
             out[k] = 0;
         return;
     }
-    lgl_client_array at = *a;
-    at.type = type;
     at.ptr = (const unsigned char *)a->ptr + off;
     lgl_fetch_element(&at, 0, n, normalized, out);
 }

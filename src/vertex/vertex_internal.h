@@ -12,6 +12,9 @@ void lgl_fetch_element(const lgl_client_array *a, GLint i, int n, bool normalize
 void lgl_fill(size_t count, int ncomp, const float value[], float *const dst[]);
 /* Bytes of one component of a GL type (0 for an unknown type). */
 size_t lgl_type_size(GLenum type);
+/* Bytes of one element of a (a packed 2_10_10_10 element is 4); 0 for an
+ * unknown type. */
+size_t lgl_element_size(const lgl_client_array *a);
 
 /* The per-vertex attributes of imm_attribs.c inside immediate.c: room for
  * cap vertices, vertex i's values, the backend's current values brought up
@@ -33,6 +36,10 @@ const void *lgl_index_source(struct lgl_context *c, GLenum type, size_t count, c
  * cannot be read. */
 bool lgl_fetch_source_element(struct lgl_context *c, const lgl_client_array *a, GLint i, int n, bool normalized,
                               float out[4]);
+/* lgl_fetch_source_element as Mesa's glArrayElement reads element i (its
+ * type quirks: buffers.c). */
+bool lgl_fetch_array_element(struct lgl_context *c, const lgl_client_array *a, GLint i, int n, bool normalized,
+                             float out[4]);
 
 /* Where a lit draw reads positions, normals and colours.  A disabled
  * normal or colour array means the current value. */
