@@ -9,8 +9,10 @@
 #include <math.h>
 #include <string.h>
 
+/* GL_INT_2_10_10_10_REV is left out: Mesa's glArrayElement and list
+ * compiler read its elements as four doubles, past the end of an array. */
 static const GLenum types[] = {GL_FLOAT, GL_FLOAT, GL_DOUBLE, GL_SHORT, GL_INT, GL_BYTE, GL_UNSIGNED_BYTE,
-                               GL_UNSIGNED_SHORT, GL_UNSIGNED_INT, GL_HALF_FLOAT};
+                               GL_UNSIGNED_SHORT, GL_UNSIGNED_INT, GL_HALF_FLOAT, GL_UNSIGNED_INT_2_10_10_10_REV};
 static const GLenum modes[] = {GL_POINTS, GL_LINES, GL_LINE_LOOP, GL_LINE_STRIP, GL_TRIANGLES, GL_TRIANGLE_STRIP,
                                GL_TRIANGLE_FAN, GL_QUADS, GL_QUAD_STRIP, GL_POLYGON};
 
@@ -62,6 +64,16 @@ static void put_component(fz_gen *g, unsigned char *p, int kind, GLenum type)
     }
 }
 
+/* One GL_UNSIGNED_INT_2_10_10_10_REV element at p: positions of small
+ * integers (w 1), any bits for the rest. */
+static void put_packed(fz_gen *g, unsigned char *p, int kind)
+{
+    uint32_t v = kind == FZ_A_VERTEX ? (uint32_t)fz_below(g, 3) | (uint32_t)fz_below(g, 3) << 10 |
+                                           (uint32_t)fz_below(g, 3) << 20 | 1u << 30
+                                     : (uint32_t)fz_rand(g);
+    memcpy(p, &v, 4);
+}
+
 /* A fresh array pointer (client memory or an offset into the bound
  * buffer), its size, type and stride valid or not. */
 void fz_gen_pointer(fz_gen *g, int kind, bool tame)
@@ -75,9 +87,12 @@ void fz_gen_pointer(fz_gen *g, int kind, bool tame)
         size = sizes[fz_below(g, 9)];
     GLenum type = kind == FZ_A_EDGE ? GL_UNSIGNED_BYTE : tame ? GL_FLOAT : FZ_ENUM(g, types);
     if (size == GL_BGRA && fz_chance(g, 70))
-        type = GL_UNSIGNED_BYTE;
+        type = fz_chance(g, 80) ? GL_UNSIGNED_BYTE : GL_UNSIGNED_INT_2_10_10_10_REV;
+    bool packed = type == GL_UNSIGNED_INT_2_10_10_10_REV;
+    if (packed && size != GL_BGRA && fz_chance(g, 80))
+        size = 4; /* mostly the one size it takes */
     int comps = size == GL_BGRA ? 4 : size < 1 ? 1 : size > 4 ? 4 : size;
-    int elem = comps * fz_type_size(type);
+    int elem = packed ? 4 : comps * fz_type_size(type);
     int stride = fz_chance(g, 50) ? 0 : elem + 4 * fz_below(g, 3);
     if (stride > 32)
         stride = 0;
@@ -97,7 +112,9 @@ void fz_gen_pointer(fz_gen *g, int kind, bool tame)
         unsigned char *b = fz_alloc_blob(c, len);
         for (size_t k = 0; k + 1 < len; k++)
             b[k] = (unsigned char)fz_rand(g);
-        for (int v = 0; v < g->cap; v++)
+        for (int v = 0; v < g->cap && packed; v++)
+            put_packed(g, b + (size_t)v * (size_t)step, kind);
+        for (int v = 0; v < g->cap && !packed; v++)
             for (int j = 0; j < comps; j++)
                 put_component(g, b + (size_t)v * (size_t)step + (size_t)j * (size_t)fz_type_size(type), kind, type);
     } else {
@@ -107,7 +124,8 @@ void fz_gen_pointer(fz_gen *g, int kind, bool tame)
         bad_stride = true;
     }
     /* An invalid size, type or stride leaves the pointer as it was. */
-    bool valid = !bad_stride && (size == GL_BGRA ? kind == FZ_A_COLOR || kind == FZ_A_SECCOLOR : size >= 1 && size <= 4);
+    bool valid = !bad_stride && (size == GL_BGRA ? kind == FZ_A_COLOR || kind == FZ_A_SECCOLOR : size >= 1 && size <= 4) &&
+                 (!packed || size == 4 || size == GL_BGRA);
     if (valid) {
         g->cl.dangling[slot] = false;
         g->cl.source[slot] = c->i[4] ? ab : 0;
