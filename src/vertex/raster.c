@@ -35,10 +35,11 @@ void lgl_vertex_raster_pos(lgl_context *c, float x, float y, float z, float w)
 }
 
 /* glRect: "exactly equivalent" to a polygon of four vertices (OpenGL 2.1,
- * 2.10), so it is buffered and lit as one. */
+ * 2.10), buffered and lit as one; drawn as GL_QUADS, as Mesa draws it,
+ * so that its triangles (in feedback, say) come in Mesa's order. */
 void lgl_vertex_rect(lgl_context *c, float x1, float y1, float x2, float y2)
 {
-    lgl_vertex_begin(c, GL_POLYGON);
+    lgl_vertex_begin(c, GL_QUADS);
     lgl_vertex_vertex(c, x1, y1, 0, 1);
     lgl_vertex_vertex(c, x2, y1, 0, 1);
     lgl_vertex_vertex(c, x2, y2, 0, 1);

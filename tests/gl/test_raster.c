@@ -334,14 +334,42 @@ static void check_select(void)
            ours.hits, lit);
 }
 
+/* A lit glRect, reversed corners too, in feedback: Mesa draws it as
+ * GL_QUADS, so its triangles come in the quad's order; litgl's must be
+ * the same, vertex by vertex (fuzz seed 101: litgl drew a GL_POLYGON,
+ * whose triangles start at another corner). */
+static void s_rect_order(void *user)
+{
+    (void)user;
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glRectf(0.59f, 0.99f, -0.57f, 0.55f);
+    glRectf(-0.5f, -0.5f, 0.25f, 0.1f);
+}
+
+static void check_rect_order(void)
+{
+    t_feedback fl, fm;
+    t_feedback_run(s_rect_order, NULL, true, &fm);
+    t_feedback_run(s_rect_order, NULL, false, &fl);
+    T_CHECK(fl.count == fm.count && fm.count == 4, "glRect order: %zu triangles, Mesa %zu", fl.count, fm.count);
+    float d = 0;
+    for (size_t p = 0; p < fl.count && p < fm.count; p++)
+        for (int v = 0; v < fl.prims[p].n && v < fm.prims[p].n; v++)
+            d = fmaxf(d, fmaxf(fabsf(fl.prims[p].v[v].x - fm.prims[p].v[v].x),
+                               fabsf(fl.prims[p].v[v].y - fm.prims[p].v[v].y)));
+    T_CHECK(d < 1e-3f, "glRect order: triangles' vertices differ from Mesa's by %g", d);
+    t_feedback_free(&fl);
+    t_feedback_free(&fm);
+}
+
 int main(void)
 {
     t_mesh_sphere(&mesh, 14, 10);
+    check_rect_order();
     build_scenes();
     check_raster_pos();
     su_parity("glRasterPos in a list, light changed", s_raster_list, NULL);
-    /* Mesa draws glRect as GL_QUADS, litgl as the GL_POLYGON of the
-     * specification: the triangles differ, the vertices do not. */
     su_vertex_parity("glRect{s,i,f,d}{,v}", s_rects, NULL);
     su_vertex_parity("glRect two-sided, colour material, in a list", s_rects_two_sided, NULL);
     check_select();
