@@ -103,6 +103,8 @@ static void gen_begin_block(fz_gen *g)
     g->maybe_begin = true;
     int n = fz_chance(g, 20) ? fz_below(g, 4) : fz_below(g, 41);
     int vertices = 0;
+    /* the attribute commands a list's block had before its first vertex */
+    uint64_t before_first[(OP_COUNT + 63) / 64] = {0};
     for (int k = 0; k < n; k++) {
         int r = fz_below(g, 100);
         if (g->maybe_list) {
@@ -120,6 +122,19 @@ static void gen_begin_block(fz_gen *g)
                  * a vertex instead there. */
                 g->s->n--;
                 fz_gen_vertex(g);
+            } else if (!fz_is_vertex(last->op) && vertices > 0 &&
+                       !(before_first[last->op / 64] & (1ull << (last->op % 64)))) {
+                /* An attribute new to the list's vertex format after a
+                 * vertex of the block: Mesa 22.3.6 cuts its store there
+                 * and then corrupts memory (crashes in glEndList or
+                 * OSMesaDestroyContext, a current normal of 0) or leaves
+                 * its executor outside glBegin when the list is called
+                 * inside glBegin (found/list-upgrade-mid-primitive-seed1000.c):
+                 * a vertex instead. */
+                g->s->n--;
+                fz_gen_vertex(g);
+            } else if (!fz_is_vertex(last->op) && vertices == 0) {
+                before_first[last->op / 64] |= 1ull << (last->op % 64);
             }
             vertices += fz_is_vertex(g->s->call[g->s->n - 1].op);
             continue;
