@@ -36,11 +36,16 @@ const char *fz_verdict_name(enum fz_verdict v)
 }
 
 /* The sanitizers' options for the children: a report ends the process
- * (UBSan would go on), and an absurd allocation returns NULL as malloc
- * does without ASan (the GL answers GL_OUT_OF_MEMORY). */
+ * (UBSan would go on), an absurd allocation returns NULL as malloc does
+ * without ASan (the GL answers GL_OUT_OF_MEMORY), and libOSMesa's own
+ * memcpy overflow is suppressed (tests/asan.supp, FUZZ_ASAN_SUPP). */
 static void sanitizer_environment(void)
 {
-    const char *add[][2] = {{"ASAN_OPTIONS", "allocator_may_return_null=1:detect_leaks=1"},
+    const char *add[][2] = {{"ASAN_OPTIONS", "allocator_may_return_null=1:detect_leaks=1"
+#ifdef FUZZ_ASAN_SUPP
+                                             ":suppressions=" FUZZ_ASAN_SUPP
+#endif
+                            },
                             {"UBSAN_OPTIONS", "halt_on_error=1:print_stacktrace=1"}};
     for (int k = 0; k < 2; k++) {
         const char *old = getenv(add[k][0]);

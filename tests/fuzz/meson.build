@@ -12,6 +12,7 @@ fuzz_exec_mesa = executable('fuzz-exec-mesa', fuzz_sources,
   dependencies: [osmesa_dep, m_dep])
 # The driver links the generator (no GL) to know a sequence's length.
 fuzz_run = executable('fuzz-run', files('fuzz_run.c', 'minimize.c', 'names.c', 'gen.c', 'gen_arrays.c', 'gen_blocks.c'),
+  c_args: ['-DFUZZ_ASAN_SUPP="' + meson.project_source_root() / 'tests' / 'asan.supp' + '"'],
   dependencies: [osmesa_dep.partial_dependency(compile_args: true, includes: true), m_dep])
 
 # The fixed-seed run (well under 60 s on a quiet machine, also under the
