@@ -14,7 +14,8 @@
  * model"), litgl's extension, instead of GL's Blinn.
  * --orbit N: N frames with the first light orbiting the scene
  * (tools/common/orbit.h, the wobble measure of litgl-bench), written as
- * FILE-000.png ... beside FILE (its .png stripped).
+ * FILE-000.png ... beside FILE (its .png stripped); --frame K with it:
+ * frame K only, as FILE itself.
  */
 #include <GL/osmesa.h>
 #include <GL/gl.h>
@@ -154,7 +155,7 @@ int main(int argc, char **argv)
 {
     tc_scene_options opt = {TC_SCENE_SPHERE, 0, false, NULL};
     const char *out = "oracle.png";
-    int w = 0, h = 0, phong = 0, orbit = 0;
+    int w = 0, h = 0, phong = 0, orbit = 0, only = -1;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--kind") && i + 1 < argc) {
             if (tc_scene_parse_kind(argv[++i], &opt.kind))
@@ -171,6 +172,10 @@ int main(int argc, char **argv)
             orbit = atoi(argv[++i]);
             if (orbit < 1 || orbit > 1000)
                 return 2;
+        } else if (!strcmp(argv[i], "--frame") && i + 1 < argc) {
+            only = atoi(argv[++i]);
+            if (only < 0)
+                return 2;
         } else if (!strcmp(argv[i], "--size") && i + 1 < argc) {
             if (sscanf(argv[++i], "%dx%d", &w, &h) != 2)
                 return 2;
@@ -178,6 +183,10 @@ int main(int argc, char **argv)
             fprintf(stderr, "usage: litgl-oracle --kind K [--tess N] --out FILE [--size WxH] [--specular blinn|phong]\n");
             return 2;
         }
+    }
+    if (only >= orbit) {
+        fprintf(stderr, "litgl-oracle: --frame K needs --orbit N, K < N\n");
+        return 2;
     }
     if (w <= 0 || h <= 0) {
         w = opt.kind == TC_SCENE_TEAPOTS ? 500 : 480;
@@ -229,7 +238,12 @@ int main(int argc, char **argv)
     int rc = 0;
     for (int k = 0; k < (orbit ? orbit : 1) && !rc; k++) {
         char path[4096];
-        if (orbit) {
+        if (only >= 0 && k != only)
+            continue;
+        if (only >= 0) {
+            snprintf(path, sizeof path, "%s", out);
+            tc_orbit_render(&sc, w, h, k, orbit);
+        } else if (orbit) {
             size_t stem = strlen(out) > 4 && !strcmp(out + strlen(out) - 4, ".png") ? strlen(out) - 4 : strlen(out);
             snprintf(path, sizeof path, "%.*s-%03d.png", (int)stem, out, k);
             tc_orbit_render(&sc, w, h, k, orbit);

@@ -8,7 +8,7 @@
  *     compared by `litgl-conform compare`.
  *
  *   litgl-conform scene --kind teapots|bunny|sphere [--tess N] --out DIR
- *                       [--size WxH] [--mesa-only] [--specular phong]
+ *                       [--size WxH] [--mesa-only] [--specular phong] [--orbit K N]
  *
  * --specular phong: litgl with Phong's specular model (LITGL_PHONG).  Mesa
  * has no such model, so Mesa is not drawn: litgl's feedback is compared
@@ -24,6 +24,7 @@
 #include <string.h>
 
 #include "common/image.h"
+#include "common/orbit.h"
 #include "common/scene.h"
 #include "conf.h"
 
@@ -37,6 +38,18 @@ typedef struct fb {
     prim *p;
     size_t nonfinite;
 } fb;
+
+/* --orbit K N: every render with light 0 at frame K of the N-frame orbit
+ * (tools/common/orbit.h, litgl-bench's wobble), N 0: the scene's own rig. */
+static int orbit_frame, orbit_frames;
+
+static void draw_scene(const tc_scene *sc, int w, int h)
+{
+    if (orbit_frames > 0)
+        tc_orbit_render(sc, w, h, orbit_frame, orbit_frames);
+    else
+        tc_scene_render(sc, w, h);
+}
 
 static void parse_triangles(const GLfloat *buf, int len, fb *out)
 {
@@ -75,7 +88,7 @@ static int render_feedback(const tc_scene *sc, int w, int h, enum cf_lighter who
     GLfloat *buf = malloc(cap * sizeof(GLfloat));
     glFeedbackBuffer((GLsizei)cap, GL_3D_COLOR, buf);
     glRenderMode(GL_FEEDBACK);
-    tc_scene_render(sc, w, h);
+    draw_scene(sc, w, h);
     int len = glRenderMode(GL_RENDER);
     if (len < 0)
         fprintf(stderr, "litgl-conform scene: feedback overflow\n");
@@ -158,7 +171,7 @@ static int render_image(const tc_scene *sc, int w, int h, enum cf_lighter who, c
     void *ctx = cf_render_begin(who, w, h);
     if (!ctx)
         return -1;
-    tc_scene_render(sc, w, h);
+    draw_scene(sc, w, h);
     glFinish();
     tc_image img = {w, h, 4, true, cf_context_pixels(ctx)};
     tc_err err;
@@ -190,6 +203,11 @@ int cf_cmd_scene(int argc, char **argv)
             outdir = argv[++i];
         } else if (!strcmp(argv[i], "--size") && i + 1 < argc) {
             if (sscanf(argv[++i], "%dx%d", &w, &h) != 2)
+                return 2;
+        } else if (!strcmp(argv[i], "--orbit") && i + 2 < argc) {
+            orbit_frame = atoi(argv[++i]);
+            orbit_frames = atoi(argv[++i]);
+            if (orbit_frames < 1 || orbit_frames > 1000 || orbit_frame < 0 || orbit_frame >= orbit_frames)
                 return 2;
         } else if (!strcmp(argv[i], "--mesa-only")) {
             mesa_only = true;
