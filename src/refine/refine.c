@@ -311,9 +311,12 @@ static bool find_edges(lgl_refine_work *w, const lgl_refine_mesh *m, const unsig
     if (!refine_grow((void **)&w->tri_edge, &w->tri_edge_cap, 3 * ntris, sizeof(unsigned)))
         return false;
     for (size_t t = 0; t < ntris; t++)
-        for (int k = 0; k < 3; k++)
-            if (!edge_of(w, m, tris[3 * t + k], tris[3 * t + (k + 1) % 3], &w->tri_edge[3 * t + k]))
+        for (int k = 0; k < 3; k++) {
+            unsigned from = tris[3 * t + k], to = tris[3 * t + (k + 1) % 3];
+            if (!edge_of(w, m, from, to, &w->tri_edge[3 * t + k]))
                 return false;
+            refine_note_side(w, w->tri_edge[3 * t + k], from, to, tris[3 * t + (k + 2) % 3]);
+        }
     return true;
 }
 
@@ -475,6 +478,7 @@ size_t lgl_refine(lgl_refine_work **wp, const lgl_plan *plan, const lgl_refine_p
     if (!split_edges(w, plan, p, m, &edge_budget) || !refine_sample_edges(w, plan, p, m, &edge_budget) ||
         !sort_points(w))
         return (size_t)-1;
+    refine_keep_outline(w, p, m);
     size_t left = p->max_new - (m->nverts - before);
     if (!refine_fill(w, plan, p, m, tris, ntris, left))
         return (size_t)-1;

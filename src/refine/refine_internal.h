@@ -13,6 +13,10 @@ typedef struct refine_edge {
     unsigned a, b;
     size_t first, npts;
     double pixels; /* projected length; +Inf when not measurable */
+    /* outline.c: the facing (+1, -1) of the triangle left and right of
+     * a -> b in the window, 0 none; outline when that cannot say */
+    signed char left, right;
+    bool outline;
 } refine_edge;
 
 typedef struct refine_point {
@@ -110,6 +114,13 @@ bool refine_sample_interiors(lgl_refine_work *w, const lgl_plan *plan, const lgl
  * inserted in the piece holding them; its edges' points on its boundary. */
 bool refine_fan_fill(lgl_refine_work *w, const lgl_refine_params *p, lgl_refine_mesh *m, const unsigned *corner,
                      size_t t);
+
+/* The outline (outline.c): side ei of a triangle, from -> to with third
+ * vertex third, noted on its edge (window coordinates in w->win); then,
+ * once each edge's points are sorted, the points of outline edges that
+ * would move a pixel centre across the snapped edge taken off it. */
+void refine_note_side(lgl_refine_work *w, unsigned ei, unsigned from, unsigned to, unsigned third);
+void refine_keep_outline(lgl_refine_work *w, const lgl_refine_params *p, const lgl_refine_mesh *m);
 
 /* The interiors (fill.c): choose each triangle's inner level within the
  * budget left, then write the triangles of every one; false when out of
