@@ -55,18 +55,19 @@ static int sign64(int64_t v)
     return (v > 0) - (v < 0);
 }
 
-void refine_note_side(lgl_refine_work *w, unsigned ei, unsigned from, unsigned to, unsigned third)
+int refine_facing(const lgl_refine_work *w, const unsigned *t)
+{
+    const double *A = w->win + 4 * (size_t)t[0], *B = w->win + 4 * (size_t)t[1], *C = w->win + 4 * (size_t)t[2];
+    if (A[2] == 0 || B[2] == 0 || C[2] == 0)
+        return 0; /* not measurable */
+    double area = (B[0] - A[0]) * (C[1] - A[1]) - (B[1] - A[1]) * (C[0] - A[0]);
+    return (area > 0) - (area < 0);
+}
+
+void refine_note_side(lgl_refine_work *w, unsigned ei, unsigned from, int facing)
 {
     refine_edge *e = &w->edges[ei];
-    const double *A = w->win + 4 * (size_t)from, *B = w->win + 4 * (size_t)to, *C = w->win + 4 * (size_t)third;
-    if (A[2] == 0 || B[2] == 0 || C[2] == 0) {
-        e->outline = true; /* not measurable: taken as outline */
-        return;
-    }
-    /* the triangle's own orientation (its facing), and the side of the
-     * canonical edge a -> b it lies on */
-    double area = (B[0] - A[0]) * (C[1] - A[1]) - (B[1] - A[1]) * (C[0] - A[0]);
-    int facing = (area > 0) - (area < 0);
+    /* the side of the canonical edge a -> b the triangle lies on */
     int side = from == e->a ? facing : -facing;
     if (facing == 0 || (side > 0 ? e->left : e->right) != 0) {
         e->outline = true; /* degenerate, or a second triangle on one side */

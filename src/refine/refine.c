@@ -310,13 +310,15 @@ static bool find_edges(lgl_refine_work *w, const lgl_refine_mesh *m, const unsig
     w->nedges = 0;
     if (!refine_grow((void **)&w->tri_edge, &w->tri_edge_cap, 3 * ntris, sizeof(unsigned)))
         return false;
-    for (size_t t = 0; t < ntris; t++)
+    for (size_t t = 0; t < ntris; t++) {
+        int facing = refine_facing(w, tris + 3 * t);
         for (int k = 0; k < 3; k++) {
             unsigned from = tris[3 * t + k], to = tris[3 * t + (k + 1) % 3];
             if (!edge_of(w, m, from, to, &w->tri_edge[3 * t + k]))
                 return false;
-            refine_note_side(w, w->tri_edge[3 * t + k], from, to, tris[3 * t + (k + 2) % 3]);
+            refine_note_side(w, w->tri_edge[3 * t + k], from, facing);
         }
+    }
     return true;
 }
 

@@ -115,11 +115,13 @@ bool refine_sample_interiors(lgl_refine_work *w, const lgl_plan *plan, const lgl
 bool refine_fan_fill(lgl_refine_work *w, const lgl_refine_params *p, lgl_refine_mesh *m, const unsigned *corner,
                      size_t t);
 
-/* The outline (outline.c): side ei of a triangle, from -> to with third
- * vertex third, noted on its edge (window coordinates in w->win); then,
- * once each edge's points are sorted, the points of outline edges that
- * would move a pixel centre across the snapped edge taken off it. */
-void refine_note_side(lgl_refine_work *w, unsigned ei, unsigned from, unsigned to, unsigned third);
+/* The outline (outline.c): a triangle's facing in the window (+1
+ * counter-clockwise, -1, 0 degenerate or not measurable), from w->win;
+ * its side from vertex `from` noted on edge ei; then, once each edge's
+ * points are sorted, the points of outline edges that would move a pixel
+ * centre across the snapped edge taken off it. */
+int refine_facing(const lgl_refine_work *w, const unsigned *t);
+void refine_note_side(lgl_refine_work *w, unsigned ei, unsigned from, int facing);
 void refine_keep_outline(lgl_refine_work *w, const lgl_refine_params *p, const lgl_refine_mesh *m);
 
 /* The interiors (fill.c): choose each triangle's inner level within the
