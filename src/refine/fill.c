@@ -146,9 +146,10 @@ static size_t cost(const lgl_refine_work *w, size_t ntris, int limit)
 static int budget_limit(const lgl_refine_work *w, size_t ntris, size_t budget)
 {
     int limit = LGL_REFINE_MAX_LEVEL;
-    while (limit > 3 && cost(w, ntris, limit) > budget)
+    size_t c;
+    while ((c = cost(w, ntris, limit)) > budget && limit > 3)
         limit = limit > 8 ? limit * 3 / 4 : limit - 1;
-    return cost(w, ntris, limit) <= budget ? limit : 0;
+    return c <= budget ? limit : 0;
 }
 
 typedef struct corner_point {

@@ -285,7 +285,7 @@ static bool edge_of(lgl_refine_work *w, const lgl_refine_mesh *m, unsigned a, un
         return false;
     bool ab = vertex_before(m, a, b);
     refine_edge *e = &w->edges[w->nedges];
-    *e = (refine_edge){.a = ab ? a : b, .b = ab ? b : a, .pixels = edge_pixels(w, a, b)};
+    *e = (refine_edge){.a = ab ? a : b, .b = ab ? b : a, .pixels = edge_pixels(w, a, b), .slot = (unsigned)h};
     w->keys[h] = key;
     w->slot_edge[h] = (unsigned)w->nedges;
     *out = (unsigned)w->nedges++;
@@ -300,26 +300,30 @@ static bool find_edges(lgl_refine_work *w, const lgl_refine_mesh *m, const unsig
     if (slots > w->slots) {
         free(w->keys);
         free(w->slot_edge);
-        w->keys = malloc(slots * sizeof *w->keys);
+        w->keys = calloc(slots, sizeof *w->keys);
         w->slot_edge = malloc(slots * sizeof *w->slot_edge);
         w->slots = w->keys && w->slot_edge ? slots : 0;
         if (!w->slots)
             return false;
     }
-    memset(w->keys, 0, w->slots * sizeof *w->keys);
     w->nedges = 0;
     if (!refine_grow((void **)&w->tri_edge, &w->tri_edge_cap, 3 * ntris, sizeof(unsigned)))
         return false;
-    for (size_t t = 0; t < ntris; t++) {
+    bool ok = true;
+    for (size_t t = 0; t < ntris && ok; t++) {
         int facing = refine_facing(w, tris + 3 * t);
-        for (int k = 0; k < 3; k++) {
+        for (int k = 0; k < 3 && ok; k++) {
             unsigned from = tris[3 * t + k], to = tris[3 * t + (k + 1) % 3];
-            if (!edge_of(w, m, from, to, &w->tri_edge[3 * t + k]))
-                return false;
-            refine_note_side(w, w->tri_edge[3 * t + k], from, facing);
+            ok = edge_of(w, m, from, to, &w->tri_edge[3 * t + k]);
+            if (ok)
+                refine_note_side(w, w->tri_edge[3 * t + k], from, facing);
         }
     }
-    return true;
+    /* the slots used emptied again: clearing the whole table each draw
+     * cost more than the hashing (1 MB a draw for the teapots) */
+    for (size_t i = 0; i < w->nedges; i++)
+        w->keys[w->edges[i].slot] = 0;
+    return ok;
 }
 
 /* A segment may be halved while both halves stay above the floor and the

@@ -17,6 +17,7 @@ typedef struct refine_edge {
      * a -> b in the window, 0 none; outline when that cannot say */
     signed char left, right;
     bool outline;
+    unsigned slot; /* its slot in the edge hash, cleared after use */
 } refine_edge;
 
 typedef struct refine_point {
@@ -47,7 +48,7 @@ typedef struct refine_inner {
 } refine_inner;
 
 struct lgl_refine_work {
-    uint64_t *keys; /* edge hash: (lo << 32 | hi) + 1, 0 empty */
+    uint64_t *keys; /* edge hash: (lo << 32 | hi) + 1, 0 empty; all empty between draws */
     unsigned *slot_edge;
     size_t slots;
     refine_edge *edges;

@@ -44,14 +44,59 @@ static const double *win_of(const lgl_refine_work *w, unsigned v)
 
 /* The pixel-centre rows or columns [lo, hi] a span of window coordinates
  * (widened by the margin) can hold. */
-static void centre_range(double a, double b, double c, int *lo, int *hi)
+static double min3(double a, double b, double c)
 {
-    double mn = fmin(a, fmin(b, c)), mx = fmax(a, fmax(b, c));
-    *lo = (int)floor(mn - 0.5 - SAMPLE_MARGIN);
-    *hi = (int)ceil(mx - 0.5 + SAMPLE_MARGIN);
+    double m = a < b ? a : b; /* finite here: fmin's care for NaN is a call */
+    return m < c ? m : c;
 }
 
-/* The pixel centres on edge e (index ei), appended to w->cand from n. */
+static double max3(double a, double b, double c)
+{
+    double m = a > b ? a : b;
+    return m > c ? m : c;
+}
+
+static void centre_range(double a, double b, double c, int *lo, int *hi)
+{
+    *lo = (int)floor(min3(a, b, c) - 0.5 - SAMPLE_MARGIN);
+    *hi = (int)ceil(max3(a, b, c) - 0.5 + SAMPLE_MARGIN);
+}
+
+/* The rows or columns whose pixel centre lies within the span widened by
+ * the margin: none when *lo > *hi. */
+static void tight_range(double a, double b, double c, int *lo, int *hi)
+{
+    *lo = (int)ceil(min3(a, b, c) - 0.5 - SAMPLE_MARGIN);
+    *hi = (int)floor(max3(a, b, c) - 0.5 + SAMPLE_MARGIN);
+}
+
+/* Pixel centre (x, y) for edge e from A, direction (dx, dy) of length
+ * len: appended to w->cand when it is within the margin of the edge and
+ * not at its ends. */
+static bool edge_candidate(lgl_refine_work *w, unsigned ei, const double *A, const double *B, double dx, double dy,
+                           double len, int x, int y, size_t *n)
+{
+    double cx = x + 0.5 - A[0], cy = y + 0.5 - A[1];
+    double along = (cx * dx + cy * dy) / len, off = fabs(cx * dy - cy * dx) / len;
+    if (off >= SAMPLE_MARGIN || along < SAMPLE_MARGIN || along > len - SAMPLE_MARGIN)
+        return true;
+    double ts = along / len; /* in the window; in object space: */
+    double t = ts / B[3] / ((1 - ts) / A[3] + ts / B[3]);
+    if (!(t > 0 && t < 1))
+        return true;
+    if (!refine_grow((void **)&w->cand, &w->cand_cap, *n + 1, sizeof *w->cand))
+        return false;
+    w->cand[(*n)++] = (refine_sample){.owner = ei, .wt = {(float)(1 - t), (float)t, 0}, .t = t};
+    return true;
+}
+
+enum { MAX_LINE_CELLS = 64 };
+
+/* The pixel centres on edge e (index ei), appended to w->cand from n, in
+ * rows from the lowest, each from the left.  Only the centre nearest the
+ * line in each column (row, for a steep edge) can be within the margin, so
+ * only those are tested: testing the whole box of every small edge was a
+ * tenth of the refinement's time on the teapots. */
 static bool edge_candidates(lgl_refine_work *w, const lgl_refine_params *p, unsigned ei, size_t *n)
 {
     const refine_edge *e = &w->edges[ei];
@@ -64,20 +109,39 @@ static bool edge_candidates(lgl_refine_work *w, const lgl_refine_params *p, unsi
     int x0, x1, y0, y1;
     centre_range(A[0], B[0], B[0], &x0, &x1);
     centre_range(A[1], B[1], B[1], &y0, &y1);
-    for (int y = y0; y <= y1; y++)
-        for (int x = x0; x <= x1; x++) {
-            double cx = x + 0.5 - A[0], cy = y + 0.5 - A[1];
-            double along = (cx * dx + cy * dy) / len, off = fabs(cx * dy - cy * dx) / len;
-            if (off >= SAMPLE_MARGIN || along < SAMPLE_MARGIN || along > len - SAMPLE_MARGIN)
-                continue;
-            double ts = along / len; /* in the window; in object space: */
-            double t = ts / B[3] / ((1 - ts) / A[3] + ts / B[3]);
-            if (!(t > 0 && t < 1))
-                continue;
-            if (!refine_grow((void **)&w->cand, &w->cand_cap, *n + 1, sizeof *w->cand))
-                return false;
-            w->cand[(*n)++] = (refine_sample){.owner = ei, .wt = {(float)(1 - t), (float)t, 0}, .t = t};
+    bool shallow = fabs(dx) >= fabs(dy);
+    int lo = shallow ? x0 : y0, hi = shallow ? x1 : y1;
+    if (hi - lo >= MAX_LINE_CELLS) { /* not reached below the sampling size: the whole box */
+        for (int y = y0; y <= y1; y++)
+            for (int x = x0; x <= x1; x++)
+                if (!edge_candidate(w, ei, A, B, dx, dy, len, x, y, n))
+                    return false;
+        return true;
+    }
+    int cell[MAX_LINE_CELLS][2], nc = 0;
+    for (int g = lo; g <= hi; g++) {
+        /* the line at this column's (row's) centre, and the nearest centre
+         * across: the one whose distance along the other axis is under half
+         * a pixel, farther than the margin from the line for any other */
+        double c = g + 0.5 - (shallow ? A[0] : A[1]);
+        double across = (shallow ? A[1] + c * dy / dx : A[0] + c * dx / dy) - 0.5;
+        double r = floor(across + 0.5);
+        if (!(r >= (shallow ? y0 : x0) && r <= (shallow ? y1 : x1)))
+            continue;
+        int k = nc++;
+        cell[k][0] = shallow ? g : (int)r;
+        cell[k][1] = shallow ? (int)r : g;
+        /* rows from the lowest, then columns: insertion by (y, x) */
+        while (k > 0 && (cell[k - 1][1] > cell[k][1] || (cell[k - 1][1] == cell[k][1] && cell[k - 1][0] > cell[k][0]))) {
+            int tx = cell[k][0], ty = cell[k][1];
+            cell[k][0] = cell[k - 1][0], cell[k][1] = cell[k - 1][1];
+            cell[k - 1][0] = tx, cell[k - 1][1] = ty;
+            k--;
         }
+    }
+    for (int k = 0; k < nc; k++)
+        if (!edge_candidate(w, ei, A, B, dx, dy, len, cell[k][0], cell[k][1], n))
+            return false;
     return true;
 }
 
@@ -195,8 +259,10 @@ bool refine_sample_edges(lgl_refine_work *w, const lgl_plan *plan, const lgl_ref
 static double largest_side(const lgl_refine_work *w, size_t t)
 {
     double px = 0;
-    for (int k = 0; k < 3; k++)
-        px = fmax(px, w->edges[w->tri_edge[3 * t + (size_t)k]].pixels);
+    for (int k = 0; k < 3; k++) {
+        double e = w->edges[w->tri_edge[3 * t + (size_t)k]].pixels;
+        px = e > px ? e : px; /* no NaN: unmeasurable edges are +Inf */
+    }
     return px;
 }
 
@@ -242,6 +308,39 @@ static bool triangle_candidates(lgl_refine_work *w, const unsigned *c, size_t t,
     return true;
 }
 
+/* Whether small triangle t can hold a pixel centre farther than the margin
+ * from its sides (triangle_candidates' test, with a little slack so that
+ * it never says no where that finds one): most of the teapots' small
+ * triangles are under a pixel and hold none, and their centre samples
+ * were half the cost of the pixel-centre tests. */
+static bool holds_a_centre(const lgl_refine_work *w, const unsigned *c)
+{
+    const double *A = win_of(w, c[0]), *B = win_of(w, c[1]), *C = win_of(w, c[2]);
+    int x0, x1, y0, y1;
+    tight_range(A[0], B[0], C[0], &x0, &x1);
+    tight_range(A[1], B[1], C[1], &y0, &y1);
+    if (x0 > x1 || y0 > y1)
+        return false;
+    double d = (B[0] - A[0]) * (C[1] - A[1]) - (C[0] - A[0]) * (B[1] - A[1]);
+    if (!(fabs(d) > 1e-12))
+        return false;
+    double sgn = d > 0 ? 1 : -1, slack = 1e-6;
+    double side[3] = {length(C[0] - B[0], C[1] - B[1]), length(C[0] - A[0], C[1] - A[1]),
+                      length(B[0] - A[0], B[1] - A[1])};
+    for (int y = y0; y <= y1; y++)
+        for (int x = x0; x <= x1; x++) {
+            double px = x + 0.5 - A[0], py = y + 0.5 - A[1];
+            double e1 = px * (C[1] - A[1]) - (C[0] - A[0]) * py, e2 = (B[0] - A[0]) * py - px * (B[1] - A[1]);
+            double e[3] = {d - e1 - e2, e1, e2}; /* l[k] d */
+            bool inside = true;
+            for (int k = 0; k < 3; k++)
+                inside = inside && e[k] * sgn >= (SAMPLE_MARGIN - slack) * side[k];
+            if (inside)
+                return true;
+        }
+    return false;
+}
+
 static bool sides_split(const lgl_refine_work *w, unsigned t)
 {
     for (int k = 0; k < 3; k++)
@@ -269,6 +368,7 @@ static bool record_inner_point(lgl_refine_work *w, const refine_sample *c, unsig
 static bool suspects(lgl_refine_work *w, const lgl_plan *plan, const lgl_refine_params *p, lgl_refine_mesh *m,
                      const unsigned *tris, size_t t0, size_t n, bool *out)
 {
+    bool skip[SUSPECT_CHUNK];
     static const float centre[3] = {1.0f / 3, 1.0f / 3, 1.0f / 3};
     lgl_refine_mesh *st = &w->stage;
     st->nverts = 0;
@@ -277,8 +377,11 @@ static bool suspects(lgl_refine_work *w, const lgl_plan *plan, const lgl_refine_
     for (size_t i = 0; i < n; i++) {
         size_t t = t0 + i;
         out[i] = false;
-        if (!small_triangle(w, p, tris + 3 * t, t))
+        if (!small_triangle(w, p, tris + 3 * t, t) || !holds_a_centre(w, tris + 3 * t)) {
+            skip[i] = true;
             continue;
+        }
+        skip[i] = false;
         if (sides_split(w, (unsigned)t)) {
             out[i] = true;
             continue;
@@ -289,7 +392,7 @@ static bool suspects(lgl_refine_work *w, const lgl_plan *plan, const lgl_refine_
     refine_light(w, plan, st, 0, st->nverts);
     for (size_t i = 0, s = 0; i < n; i++) {
         size_t t = t0 + i;
-        if (out[i] || !small_triangle(w, p, tris + 3 * t, t))
+        if (out[i] || skip[i])
             continue;
         out[i] = refine_error(st, s++, m, tris + 3 * t, centre, 3) > lgl_refine_threshold(p) / 4;
     }
