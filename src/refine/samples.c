@@ -56,18 +56,32 @@ static double max3(double a, double b, double c)
     return m > c ? m : c;
 }
 
+/* floor and ceil of window coordinates (finite, far inside the range of
+ * int) without libm's calls: a tenth of the edge tests' time */
+static int floor_int(double v)
+{
+    int i = (int)v;
+    return i > v ? i - 1 : i;
+}
+
+static int ceil_int(double v)
+{
+    int i = (int)v;
+    return i < v ? i + 1 : i;
+}
+
 static void centre_range(double a, double b, double c, int *lo, int *hi)
 {
-    *lo = (int)floor(min3(a, b, c) - 0.5 - SAMPLE_MARGIN);
-    *hi = (int)ceil(max3(a, b, c) - 0.5 + SAMPLE_MARGIN);
+    *lo = floor_int(min3(a, b, c) - 0.5 - SAMPLE_MARGIN);
+    *hi = ceil_int(max3(a, b, c) - 0.5 + SAMPLE_MARGIN);
 }
 
 /* The rows or columns whose pixel centre lies within the span widened by
  * the margin: none when *lo > *hi. */
 static void tight_range(double a, double b, double c, int *lo, int *hi)
 {
-    *lo = (int)ceil(min3(a, b, c) - 0.5 - SAMPLE_MARGIN);
-    *hi = (int)floor(max3(a, b, c) - 0.5 + SAMPLE_MARGIN);
+    *lo = ceil_int(min3(a, b, c) - 0.5 - SAMPLE_MARGIN);
+    *hi = floor_int(max3(a, b, c) - 0.5 + SAMPLE_MARGIN);
 }
 
 /* Pixel centre (x, y) for edge e from A, direction (dx, dy) of length
@@ -119,18 +133,23 @@ static bool edge_candidates(lgl_refine_work *w, const lgl_refine_params *p, unsi
         return true;
     }
     int cell[MAX_LINE_CELLS][2], nc = 0;
+    double major = shallow ? fabs(dx) : fabs(dy);
     for (int g = lo; g <= hi; g++) {
         /* the line at this column's (row's) centre, and the nearest centre
          * across: the one whose distance along the other axis is under half
          * a pixel, farther than the margin from the line for any other */
         double c = g + 0.5 - (shallow ? A[0] : A[1]);
         double across = (shallow ? A[1] + c * dy / dx : A[0] + c * dx / dy) - 0.5;
-        double r = floor(across + 0.5);
-        if (!(r >= (shallow ? y0 : x0) && r <= (shallow ? y1 : x1)))
+        int r = floor_int(across + 0.5);
+        if (r < (shallow ? y0 : x0) || r > (shallow ? y1 : x1))
+            continue;
+        /* its distance from the line, with slack for rounding: the exact
+         * test follows for the few this near */
+        if (fabs(r - across) * major > SAMPLE_MARGIN * len * (1 + 1e-6) + 1e-9)
             continue;
         int k = nc++;
-        cell[k][0] = shallow ? g : (int)r;
-        cell[k][1] = shallow ? (int)r : g;
+        cell[k][0] = shallow ? g : r;
+        cell[k][1] = shallow ? r : g;
         /* rows from the lowest, then columns: insertion by (y, x) */
         while (k > 0 && (cell[k - 1][1] > cell[k][1] || (cell[k - 1][1] == cell[k][1] && cell[k - 1][0] > cell[k][0]))) {
             int tx = cell[k][0], ty = cell[k][1];
