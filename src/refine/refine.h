@@ -86,6 +86,13 @@ void lgl_refine_mesh_free(lgl_refine_mesh *m);
 void lgl_refine_mesh_free_data(lgl_refine_mesh *m);
 void lgl_refine_work_free(lgl_refine_work *w);
 
+/* The vertices m->parents and m->pieces use, copied to sub (its layout
+ * made m's) in order of first use, the parents' first, and those two lists
+ * renumbered into sub->parents and sub->pieces; remap has room for
+ * m->nverts.  *parent_vertices: how many the parents use.  False when out
+ * of memory. */
+bool lgl_refine_compact(const lgl_refine_mesh *m, lgl_refine_mesh *sub, unsigned *remap, size_t *parent_vertices);
+
 /* The triangles GL draws for count vertices of mode (GL_TRIANGLES ..
  * GL_POLYGON numbered as GL numbers them: 4..9), as vertex positions
  * 0..count-1, each counter-clockwise as GL orients it.  Writes at most

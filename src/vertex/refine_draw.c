@@ -57,6 +57,8 @@ void lgl_refine_controls_from_env(bool *adaptive, float *tolerance, float *budge
 void lgl_refine_scratch_free(lgl_refine_scratch *r)
 {
     lgl_refine_mesh_free(&r->mesh);
+    lgl_refine_mesh_free(&r->sub);
+    free(r->remap);
     lgl_refine_work_free(r->work);
     free(r->tris);
     free(r->white);
@@ -299,9 +301,11 @@ static void emit_list(lgl_context *c, const lgl_refine_mesh *m, const lgl_refine
     lgl_emit_lit(c, &e);
 }
 
-/* The triangles left whole as they are; the refined ones' parents lay the
- * depth, their pieces draw the colour over it. */
-static void emit_over_original_depth(lgl_context *c, const lgl_refine_mesh *m, const lgl_immediate *im, GLint func)
+/* The triangles left whole as they are (from m); the refined ones'
+ * parents lay the depth, their pieces draw the colour over it (from sub,
+ * their own vertices). */
+static void emit_over_original_depth(lgl_context *c, const lgl_refine_mesh *m, const lgl_immediate *im,
+                                     const lgl_refine_mesh *sub, const lgl_immediate *sub_im, GLint func)
 {
     const lgl_gl_table *gl = &c->gl;
     GLboolean cm[4];
@@ -311,7 +315,7 @@ static void emit_over_original_depth(lgl_context *c, const lgl_refine_mesh *m, c
     gl->GetFloatv(GL_POLYGON_OFFSET_FACTOR, &factor);
     gl->GetFloatv(GL_POLYGON_OFFSET_UNITS, &units);
     gl->ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-    emit_list(c, m, &m->parents, im);
+    emit_list(c, sub, &sub->parents, sub_im);
     gl->ColorMask(cm[0], cm[1], cm[2], cm[3]);
     gl->DepthMask(GL_FALSE);
     gl->DepthFunc(GL_LEQUAL);
@@ -326,7 +330,7 @@ static void emit_over_original_depth(lgl_context *c, const lgl_refine_mesh *m, c
      * the oracle), and -0.02 still did; at -0.01 neither the teapots, the
      * bunny nor the spheres lose or leak a pixel against the oracle. */
     gl->PolygonOffset(-0.01f, -4);
-    emit_list(c, m, &m->pieces, im);
+    emit_list(c, sub, &sub->pieces, sub_im);
     gl->PolygonOffset(factor, units);
     gl->Disable(GL_POLYGON_OFFSET_FILL);
     gl->DepthFunc((GLenum)func);
@@ -366,6 +370,36 @@ static void emit_wireframe(lgl_context *c, lgl_refine_mesh *m, const lgl_immedia
     gl->PolygonMode(GL_FRONT_AND_BACK, GL_FILL); /* refinement runs in GL_FILL only */
 }
 
+static bool refine_grow_remap(lgl_refine_scratch *r, size_t n)
+{
+    if (n <= r->remap_cap)
+        return true;
+    unsigned *q = realloc(r->remap, n * sizeof *q);
+    if (!q)
+        return false;
+    r->remap = q;
+    r->remap_cap = n;
+    return true;
+}
+
+/* Vertex arrays over m's channels; count: the vertices its kept triangles
+ * or parents use (the first count). */
+static lgl_immediate mesh_immediate(const lgl_refine_mesh *m, const layout *l, size_t count)
+{
+    lgl_immediate im = {.mode = GL_TRIANGLES, .count = count, .pos = m->data[LGL_REFINE_POS],
+                        .nrm = m->data[LGL_REFINE_NRM], .col = m->data[LGL_REFINE_COL], .tex = m->data[3]};
+    for (int u = 1; u < LGL_MAX_TEXTURE_UNITS; u++)
+        if (l->unit_channel[u]) {
+            im.texn[u] = m->data[l->unit_channel[u]];
+            im.varied |= 1u << u;
+        }
+    if (l->fog_channel) {
+        im.fog = m->data[l->fog_channel];
+        im.varied |= LGL_VARIED_FOG;
+    }
+    return im;
+}
+
 /* Refine e and emit the result; false, with nothing emitted, when it
  * cannot be done (unreadable source, out of memory) or added nothing. */
 static bool emit_refined(lgl_context *c, const lgl_emit_call *e)
@@ -398,23 +432,16 @@ static bool emit_refined(lgl_context *c, const lgl_emit_call *e)
         return false;
     atomic_fetch_add(&lgl_statistics.refined_vertices, added);
 
-    lgl_immediate im = {.mode = GL_TRIANGLES, .count = n, .pos = m->data[LGL_REFINE_POS],
-                        .nrm = m->data[LGL_REFINE_NRM], .col = m->data[LGL_REFINE_COL], .tex = m->data[3]};
-    for (int u = 1; u < LGL_MAX_TEXTURE_UNITS; u++)
-        if (l.unit_channel[u]) {
-            im.texn[u] = m->data[l.unit_channel[u]];
-            im.varied |= 1u << u;
-        }
-    if (l.fog_channel) {
-        im.fog = m->data[l.fog_channel];
-        im.varied |= LGL_VARIED_FOG;
-    }
+    size_t parent_vertices;
+    if (!refine_grow_remap(r, m->nverts) || !lgl_refine_compact(m, &r->sub, r->remap, &parent_vertices))
+        return false;
+    lgl_immediate im = mesh_immediate(m, &l, n), sub = mesh_immediate(&r->sub, &l, parent_vertices);
     GLint func;
     if (depth_from_original(c, &func)) {
-        emit_over_original_depth(c, m, &im, func);
+        emit_over_original_depth(c, m, &im, &r->sub, &sub, func);
     } else {
         emit_list(c, m, &m->kept, &im);
-        emit_list(c, m, &m->pieces, &im);
+        emit_list(c, &r->sub, &r->sub.pieces, &sub);
     }
     if (c->show_refinement)
         emit_wireframe(c, m, &im);

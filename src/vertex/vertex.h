@@ -112,6 +112,9 @@ typedef struct lgl_refine_scratch {
     size_t tri_cap;
     float *white; /* LITGL_SHOW_REFINEMENT's colours */
     size_t white_cap;
+    lgl_refine_mesh sub; /* the refined triangles' own vertices (lgl_refine_compact) */
+    unsigned *remap;
+    size_t remap_cap;
 } lgl_refine_scratch;
 void lgl_refine_scratch_free(lgl_refine_scratch *r);
 /* The controls' defaults, then LITGL_SHADING, LITGL_TOLERANCE and
