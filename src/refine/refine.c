@@ -96,24 +96,45 @@ void lgl_refine_work_free(lgl_refine_work *w)
     free(w);
 }
 
+/* out = the weighted sum of the nc rows s, wd floats each, corner 0 first
+ * (one fixed order of operations, so equal inputs give equal vertices bit
+ * for bit); inlined with the lit channels' constant widths */
+static inline void blend(float *restrict out, const float *s0, const float *s1, const float *s2, const float *wt,
+                         int nc, size_t wd)
+{
+    if (nc == 2) {
+        for (size_t j = 0; j < wd; j++)
+            out[j] = wt[0] * s0[j] + wt[1] * s1[j];
+    } else {
+        for (size_t j = 0; j < wd; j++)
+            out[j] = wt[0] * s0[j] + wt[1] * s1[j] + wt[2] * s2[j];
+    }
+}
+
+static inline void blend_channel(lgl_refine_mesh *dst, size_t at, const lgl_refine_mesh *src, const size_t *corners,
+                                 const float *weights, int nc, int k, size_t wd)
+{
+    const float *d = src->data[k];
+    blend(dst->data[k] + at * wd, d + corners[0] * wd, d + corners[1] * wd, nc == 3 ? d + corners[2] * wd : NULL,
+          weights, nc, wd);
+}
+
 static void interpolate(lgl_refine_mesh *dst, size_t at, const lgl_refine_mesh *src, const size_t *corners,
                         const float *weights, int nc, int nchannels)
 {
-    /* one fixed order of operations (corner 0 first), so equal inputs
-     * give equal vertices bit for bit */
-    for (int k = 0; k < nchannels; k++) {
-        size_t wd = (size_t)src->width[k];
-        float *out = dst->data[k] + at * wd;
-        const float *s0 = src->data[k] + corners[0] * wd, *s1 = src->data[k] + corners[1] * wd;
-        if (nc == 2) {
-            for (size_t j = 0; j < wd; j++)
-                out[j] = weights[0] * s0[j] + weights[1] * s1[j];
-        } else {
-            const float *s2 = src->data[k] + corners[2] * wd;
-            for (size_t j = 0; j < wd; j++)
-                out[j] = weights[0] * s0[j] + weights[1] * s1[j] + weights[2] * s2[j];
-        }
+    /* position, normal and colour at their widths (refine.h), as
+     * constants: the samples' staging was a sixth of the refinement's
+     * instructions on the teapots with the widths read per channel */
+    if (src->width[0] == 4 && src->width[1] == 3 && src->width[2] == 4) {
+        blend_channel(dst, at, src, corners, weights, nc, 0, 4);
+        blend_channel(dst, at, src, corners, weights, nc, 1, 3);
+        blend_channel(dst, at, src, corners, weights, nc, 2, 4);
+    } else {
+        for (int k = 0; k < 3 && k < nchannels; k++)
+            blend_channel(dst, at, src, corners, weights, nc, k, (size_t)src->width[k]);
     }
+    for (int k = 3; k < nchannels; k++)
+        blend_channel(dst, at, src, corners, weights, nc, k, (size_t)src->width[k]);
     /* the normal: the direction interpolated and renormalized, scaled to
      * the interpolated length */
     float len = 0;
