@@ -107,9 +107,10 @@ static bool sample_levels(lgl_refine_work *w, const lgl_plan *plan, const lgl_re
         }
     }
     for (size_t t = 0; t < ntris; t++) {
+        size_t e = finest_side(w, t);
+        w->split[t] = e > 0;
         if (!distinct(tris + 3 * t))
             continue;
-        size_t e = finest_side(w, t);
         int n = w->level[t];
         if (e > 0 && (size_t)n < e + 1)
             n = (int)(e + 1 < LGL_REFINE_MAX_LEVEL ? e + 1 : LGL_REFINE_MAX_LEVEL);
@@ -125,7 +126,7 @@ static bool sample_levels(lgl_refine_work *w, const lgl_plan *plan, const lgl_re
 static int capped(const lgl_refine_work *w, size_t t, int limit)
 {
     int n = w->level[t];
-    bool split = finest_side(w, t) > 0;
+    bool split = w->split[t];
     if (n == 0) /* filled about its own pixel-centre points */
         return 0;
     if (limit == 0)
@@ -274,6 +275,7 @@ bool refine_fill(lgl_refine_work *w, const lgl_plan *plan, const lgl_refine_para
                  const unsigned *tris, size_t ntris, size_t budget)
 {
     if (!refine_grow((void **)&w->level, &w->level_cap, ntris + 1, sizeof *w->level) ||
+        !refine_grow((void **)&w->split, &w->split_cap, ntris + 1, sizeof *w->split) ||
         !sample_levels(w, plan, p, m, tris, ntris))
         return false;
     /* the least the split triangles need (a centre each) stays for them */

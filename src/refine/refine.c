@@ -89,6 +89,7 @@ void lgl_refine_work_free(lgl_refine_work *w)
     free(w->next);
     free(w->win);
     free(w->level);
+    free(w->split);
     free(w->soa);
     free(w->cand);
     free(w->inner);

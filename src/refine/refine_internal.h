@@ -63,6 +63,8 @@ struct lgl_refine_work {
     size_t win_cap;
     int *level; /* per triangle: the inner level */
     size_t level_cap;
+    bool *split; /* per triangle: a side has points (fill.c) */
+    size_t split_cap;
     refine_sample *cand; /* pixel-centre candidates (samples.c) */
     size_t cand_cap;
     refine_inner *inner; /* kept interior pixel-centre points, by triangle */
