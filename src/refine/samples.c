@@ -133,13 +133,13 @@ static bool edge_candidates(lgl_refine_work *w, const lgl_refine_params *p, unsi
         return true;
     }
     int cell[MAX_LINE_CELLS][2], nc = 0;
-    double major = shallow ? fabs(dx) : fabs(dy);
+    double major = shallow ? fabs(dx) : fabs(dy), slope = shallow ? dy / dx : dx / dy;
     for (int g = lo; g <= hi; g++) {
         /* the line at this column's (row's) centre, and the nearest centre
          * across: the one whose distance along the other axis is under half
          * a pixel, farther than the margin from the line for any other */
         double c = g + 0.5 - (shallow ? A[0] : A[1]);
-        double across = (shallow ? A[1] + c * dy / dx : A[0] + c * dx / dy) - 0.5;
+        double across = (shallow ? A[1] : A[0]) + c * slope - 0.5;
         int r = floor_int(across + 0.5);
         if (r < (shallow ? y0 : x0) || r > (shallow ? y1 : x1))
             continue;
