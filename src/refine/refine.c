@@ -158,6 +158,12 @@ void lgl_refine_interpolate(lgl_refine_mesh *dst, size_t at, const lgl_refine_me
     interpolate(dst, at, src, corners, weights, nc, src->nchannels);
 }
 
+void refine_interpolate_rest(lgl_refine_mesh *m, size_t at, const size_t *corners, const float *weights, int nc)
+{
+    for (int k = 3; k < m->nchannels; k++)
+        blend_channel(m, at, m, corners, weights, nc, k, (size_t)m->width[k]);
+}
+
 void lgl_refine_interpolate_lit(lgl_refine_mesh *dst, size_t at, const lgl_refine_mesh *src, const size_t *corners,
                                 const float *weights, int nc)
 {
@@ -393,7 +399,7 @@ static size_t halve_level(lgl_refine_work *w, const lgl_plan *plan, const lgl_re
             const refine_edge *e = &w->edges[s.edge];
             size_t ends[2] = {e->a, e->b};
             float wt[2] = {(float)(1.0 - tm), (float)tm};
-            lgl_refine_interpolate(m, vm, m, ends, wt, 2);
+            refine_interpolate_rest(m, vm, ends, wt, 2);
         }
         w->pts[w->npts++] = (refine_point){.t = tm, .vertex = vm, .edge = s.edge};
         (*budget)--;

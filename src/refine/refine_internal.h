@@ -88,6 +88,10 @@ static inline double lgl_refine_threshold(const lgl_refine_params *p)
 void lgl_refine_interpolate_lit(lgl_refine_mesh *dst, size_t at, const lgl_refine_mesh *src, const size_t *corners,
                                 const float *weights, int nc);
 
+/* The other channels (texture coordinates, fog) of vertex `at` of m, whose
+ * lit channels came from the stage with the same corners and weights. */
+void refine_interpolate_rest(lgl_refine_mesh *m, size_t at, const size_t *corners, const float *weights, int nc);
+
 /* Light vertices [from, from + n) of m through plan into m->lit. */
 void refine_light(lgl_refine_work *w, const lgl_plan *plan, lgl_refine_mesh *m, size_t from, size_t n);
 /* The largest difference, in 8-bit levels, between the lit colour of

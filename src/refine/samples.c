@@ -230,7 +230,7 @@ static bool keep_group(lgl_refine_work *w, const lgl_refine_params *p, lgl_refin
         if (!refine_append(m, &w->stage, s))
             return false;
         if (m->nchannels > 3)
-            lgl_refine_interpolate(m, m->nverts - 1, m, v, w->cand[s].wt, k->nc);
+            refine_interpolate_rest(m, m->nverts - 1, v, w->cand[s].wt, k->nc);
         if (!k->record(w, &w->cand[s], (unsigned)(m->nverts - 1)))
             return false;
     }
