@@ -89,6 +89,7 @@ void lgl_refine_work_free(lgl_refine_work *w)
     free(w->next);
     free(w->win);
     free(w->level);
+    free(w->split);
     free(w->soa);
     free(w->cand);
     free(w->inner);
@@ -96,24 +97,45 @@ void lgl_refine_work_free(lgl_refine_work *w)
     free(w);
 }
 
+/* out = the weighted sum of the nc rows s, wd floats each, corner 0 first
+ * (one fixed order of operations, so equal inputs give equal vertices bit
+ * for bit); inlined with the lit channels' constant widths */
+static inline void blend(float *restrict out, const float *s0, const float *s1, const float *s2, const float *wt,
+                         int nc, size_t wd)
+{
+    if (nc == 2) {
+        for (size_t j = 0; j < wd; j++)
+            out[j] = wt[0] * s0[j] + wt[1] * s1[j];
+    } else {
+        for (size_t j = 0; j < wd; j++)
+            out[j] = wt[0] * s0[j] + wt[1] * s1[j] + wt[2] * s2[j];
+    }
+}
+
+static inline void blend_channel(lgl_refine_mesh *dst, size_t at, const lgl_refine_mesh *src, const size_t *corners,
+                                 const float *weights, int nc, int k, size_t wd)
+{
+    const float *d = src->data[k];
+    blend(dst->data[k] + at * wd, d + corners[0] * wd, d + corners[1] * wd, nc == 3 ? d + corners[2] * wd : NULL,
+          weights, nc, wd);
+}
+
 static void interpolate(lgl_refine_mesh *dst, size_t at, const lgl_refine_mesh *src, const size_t *corners,
                         const float *weights, int nc, int nchannels)
 {
-    /* one fixed order of operations (corner 0 first), so equal inputs
-     * give equal vertices bit for bit */
-    for (int k = 0; k < nchannels; k++) {
-        size_t wd = (size_t)src->width[k];
-        float *out = dst->data[k] + at * wd;
-        const float *s0 = src->data[k] + corners[0] * wd, *s1 = src->data[k] + corners[1] * wd;
-        if (nc == 2) {
-            for (size_t j = 0; j < wd; j++)
-                out[j] = weights[0] * s0[j] + weights[1] * s1[j];
-        } else {
-            const float *s2 = src->data[k] + corners[2] * wd;
-            for (size_t j = 0; j < wd; j++)
-                out[j] = weights[0] * s0[j] + weights[1] * s1[j] + weights[2] * s2[j];
-        }
+    /* position, normal and colour at their widths (refine.h), as
+     * constants: the samples' staging was a sixth of the refinement's
+     * instructions on the teapots with the widths read per channel */
+    if (src->width[0] == 4 && src->width[1] == 3 && src->width[2] == 4) {
+        blend_channel(dst, at, src, corners, weights, nc, 0, 4);
+        blend_channel(dst, at, src, corners, weights, nc, 1, 3);
+        blend_channel(dst, at, src, corners, weights, nc, 2, 4);
+    } else {
+        for (int k = 0; k < 3 && k < nchannels; k++)
+            blend_channel(dst, at, src, corners, weights, nc, k, (size_t)src->width[k]);
     }
+    for (int k = 3; k < nchannels; k++)
+        blend_channel(dst, at, src, corners, weights, nc, k, (size_t)src->width[k]);
     /* the normal: the direction interpolated and renormalized, scaled to
      * the interpolated length */
     float len = 0;
@@ -134,6 +156,12 @@ void lgl_refine_interpolate(lgl_refine_mesh *dst, size_t at, const lgl_refine_me
                             const float *weights, int nc)
 {
     interpolate(dst, at, src, corners, weights, nc, src->nchannels);
+}
+
+void refine_interpolate_rest(lgl_refine_mesh *m, size_t at, const size_t *corners, const float *weights, int nc)
+{
+    for (int k = 3; k < m->nchannels; k++)
+        blend_channel(m, at, m, corners, weights, nc, k, (size_t)m->width[k]);
 }
 
 void lgl_refine_interpolate_lit(lgl_refine_mesh *dst, size_t at, const lgl_refine_mesh *src, const size_t *corners,
@@ -285,7 +313,7 @@ static bool edge_of(lgl_refine_work *w, const lgl_refine_mesh *m, unsigned a, un
         return false;
     bool ab = vertex_before(m, a, b);
     refine_edge *e = &w->edges[w->nedges];
-    *e = (refine_edge){.a = ab ? a : b, .b = ab ? b : a, .pixels = edge_pixels(w, a, b)};
+    *e = (refine_edge){.a = ab ? a : b, .b = ab ? b : a, .pixels = edge_pixels(w, a, b), .slot = (unsigned)h};
     w->keys[h] = key;
     w->slot_edge[h] = (unsigned)w->nedges;
     *out = (unsigned)w->nedges++;
@@ -300,21 +328,30 @@ static bool find_edges(lgl_refine_work *w, const lgl_refine_mesh *m, const unsig
     if (slots > w->slots) {
         free(w->keys);
         free(w->slot_edge);
-        w->keys = malloc(slots * sizeof *w->keys);
+        w->keys = calloc(slots, sizeof *w->keys);
         w->slot_edge = malloc(slots * sizeof *w->slot_edge);
         w->slots = w->keys && w->slot_edge ? slots : 0;
         if (!w->slots)
             return false;
     }
-    memset(w->keys, 0, w->slots * sizeof *w->keys);
     w->nedges = 0;
     if (!refine_grow((void **)&w->tri_edge, &w->tri_edge_cap, 3 * ntris, sizeof(unsigned)))
         return false;
-    for (size_t t = 0; t < ntris; t++)
-        for (int k = 0; k < 3; k++)
-            if (!edge_of(w, m, tris[3 * t + k], tris[3 * t + (k + 1) % 3], &w->tri_edge[3 * t + k]))
-                return false;
-    return true;
+    bool ok = true;
+    for (size_t t = 0; t < ntris && ok; t++) {
+        int facing = refine_facing(w, tris + 3 * t);
+        for (int k = 0; k < 3 && ok; k++) {
+            unsigned from = tris[3 * t + k], to = tris[3 * t + (k + 1) % 3];
+            ok = edge_of(w, m, from, to, &w->tri_edge[3 * t + k]);
+            if (ok)
+                refine_note_side(w, w->tri_edge[3 * t + k], from, facing);
+        }
+    }
+    /* the slots used emptied again: clearing the whole table each draw
+     * cost more than the hashing (1 MB a draw for the teapots) */
+    for (size_t i = 0; i < w->nedges; i++)
+        w->keys[w->edges[i].slot] = 0;
+    return ok;
 }
 
 /* A segment may be halved while both halves stay above the floor and the
@@ -362,7 +399,7 @@ static size_t halve_level(lgl_refine_work *w, const lgl_plan *plan, const lgl_re
             const refine_edge *e = &w->edges[s.edge];
             size_t ends[2] = {e->a, e->b};
             float wt[2] = {(float)(1.0 - tm), (float)tm};
-            lgl_refine_interpolate(m, vm, m, ends, wt, 2);
+            refine_interpolate_rest(m, vm, ends, wt, 2);
         }
         w->pts[w->npts++] = (refine_point){.t = tm, .vertex = vm, .edge = s.edge};
         (*budget)--;
@@ -475,6 +512,7 @@ size_t lgl_refine(lgl_refine_work **wp, const lgl_plan *plan, const lgl_refine_p
     if (!split_edges(w, plan, p, m, &edge_budget) || !refine_sample_edges(w, plan, p, m, &edge_budget) ||
         !sort_points(w))
         return (size_t)-1;
+    refine_keep_outline(w, p, m);
     size_t left = p->max_new - (m->nverts - before);
     if (!refine_fill(w, plan, p, m, tris, ntris, left))
         return (size_t)-1;

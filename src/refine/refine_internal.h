@@ -13,6 +13,11 @@ typedef struct refine_edge {
     unsigned a, b;
     size_t first, npts;
     double pixels; /* projected length; +Inf when not measurable */
+    /* outline.c: the facing (+1, -1) of the triangle left and right of
+     * a -> b in the window, 0 none; outline when that cannot say */
+    signed char left, right;
+    bool outline;
+    unsigned slot; /* its slot in the edge hash, cleared after use */
 } refine_edge;
 
 typedef struct refine_point {
@@ -43,7 +48,7 @@ typedef struct refine_inner {
 } refine_inner;
 
 struct lgl_refine_work {
-    uint64_t *keys; /* edge hash: (lo << 32 | hi) + 1, 0 empty */
+    uint64_t *keys; /* edge hash: (lo << 32 | hi) + 1, 0 empty; all empty between draws */
     unsigned *slot_edge;
     size_t slots;
     refine_edge *edges;
@@ -58,6 +63,8 @@ struct lgl_refine_work {
     size_t win_cap;
     int *level; /* per triangle: the inner level */
     size_t level_cap;
+    bool *split; /* per triangle: a side has points (fill.c) */
+    size_t split_cap;
     refine_sample *cand; /* pixel-centre candidates (samples.c) */
     size_t cand_cap;
     refine_inner *inner; /* kept interior pixel-centre points, by triangle */
@@ -80,6 +87,10 @@ static inline double lgl_refine_threshold(const lgl_refine_params *p)
  * normal, colour): for samples, which are kept only if they are needed. */
 void lgl_refine_interpolate_lit(lgl_refine_mesh *dst, size_t at, const lgl_refine_mesh *src, const size_t *corners,
                                 const float *weights, int nc);
+
+/* The other channels (texture coordinates, fog) of vertex `at` of m, whose
+ * lit channels came from the stage with the same corners and weights. */
+void refine_interpolate_rest(lgl_refine_mesh *m, size_t at, const size_t *corners, const float *weights, int nc);
 
 /* Light vertices [from, from + n) of m through plan into m->lit. */
 void refine_light(lgl_refine_work *w, const lgl_plan *plan, lgl_refine_mesh *m, size_t from, size_t n);
@@ -110,6 +121,15 @@ bool refine_sample_interiors(lgl_refine_work *w, const lgl_plan *plan, const lgl
  * inserted in the piece holding them; its edges' points on its boundary. */
 bool refine_fan_fill(lgl_refine_work *w, const lgl_refine_params *p, lgl_refine_mesh *m, const unsigned *corner,
                      size_t t);
+
+/* The outline (outline.c): a triangle's facing in the window (+1
+ * counter-clockwise, -1, 0 degenerate or not measurable), from w->win;
+ * its side from vertex `from` noted on edge ei; then, once each edge's
+ * points are sorted, the points of outline edges that would move a pixel
+ * centre across the snapped edge taken off it. */
+int refine_facing(const lgl_refine_work *w, const unsigned *t);
+void refine_note_side(lgl_refine_work *w, unsigned ei, unsigned from, int facing);
+void refine_keep_outline(lgl_refine_work *w, const lgl_refine_params *p, const lgl_refine_mesh *m);
 
 /* The interiors (fill.c): choose each triangle's inner level within the
  * budget left, then write the triangles of every one; false when out of
