@@ -91,6 +91,9 @@ if is_variable('litgl_dep')
     dependencies: [litgl_dep, tools_common_dep, osmesa_dep])
   executable('bench-passthrough-mesa', files('bench/passthrough.c'),
     dependencies: [tools_common_dep, osmesa_dep])
+  # The small-draw scene alone, for callgrind (bench/small_probe.c).
+  executable('bench-small', files('bench/small_probe.c', 'bench/smalldraw.c'),
+    dependencies: [litgl_dep, light_dep, osmesa_dep, m_dep])
   test('bench-smoke', find_program('bench/smoke.sh'),
     args: [litgl_bench, meson.current_build_dir() / 'bench-smoke'],
     suite: 'bench', timeout: 600)
