@@ -11,6 +11,7 @@ litgl_sources = files(
   'api/litgl.c',
   'api/matrix.c',
   'backend/emit.c',
+  'backend/material.c',
   'backend/twoside.c',
   'capture/capture.c',
   'context/context.c',

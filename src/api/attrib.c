@@ -2,6 +2,7 @@
  * litgl saves and restores the state it owns and forwards the call, so
  * the backend does the same for the rest of each group. */
 #include "api.h"
+#include "backend.h"
 
 static void limits(lgl_context *c)
 {
@@ -31,8 +32,12 @@ void lgl_h_glPopAttrib(void)
     if (!lgl_api_outside_begin(c))
         return;
     limits(c);
-    if (lgl_api_settle(c, lgl_attrib_pop(&c->attrib, &c->st, &c->dl.base)))
+    if (lgl_api_settle(c, lgl_attrib_pop(&c->attrib, &c->st, &c->dl.base))) {
         c->gl.PopAttrib();
+        /* The backend's pushed material may be older than litgl's. */
+        c->material_stale = true;
+        lgl_backend_material_follow(c);
+    }
 }
 
 void lgl_h_glPushClientAttrib(GLbitfield mask)
@@ -63,6 +68,7 @@ void lgl_h_glUseProgram(GLuint program)
     GLint current = 0;
     c->gl.GetIntegerv(GL_CURRENT_PROGRAM, &current);
     c->st.glsl_program = (GLuint)current;
+    lgl_backend_material_follow(c);
 }
 
 void lgl_h_glBindProgramARB(GLenum target, GLuint program)

@@ -47,6 +47,10 @@ static void set_enable(GLenum cap, bool on)
         return;
     }
     (on ? c->gl.Enable : c->gl.Disable)(cap);
+    if (on && (cap == GL_VERTEX_PROGRAM_ARB || cap == GL_FRAGMENT_PROGRAM_ARB)) {
+        c->fragment_program_seen = c->fragment_program_seen || cap == GL_FRAGMENT_PROGRAM_ARB;
+        lgl_backend_material_follow(c);
+    }
 }
 
 void lgl_h_glEnable(GLenum cap) { set_enable(cap, true); }

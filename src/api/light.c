@@ -1,9 +1,12 @@
 /* glLight*, glLightModel*, glMaterial*, glColorMaterial and their queries.
  * litgl keeps the state and also forwards every accepted call, so the
- * backend's own view (glGet, GLSL built-ins) stays the program's. */
+ * backend's own view (glGet, GLSL built-ins) stays the program's -- but
+ * glMaterial only while the backend can read it (backend.h,
+ * lgl_backend_material_forward); the queries are litgl's own. */
 #include <math.h>
 
 #include "api.h"
+#include "backend.h"
 
 static void to_doubles_f(int n, const GLfloat *p, double *v)
 {
@@ -132,7 +135,10 @@ static bool material(lgl_context *c, GLenum face, GLenum pname, const double *v)
             lgl_vertex_material_event(c, face, pname, v, lgl_material_pname_size(pname));
         return false; /* forwarded when the primitive is drawn */
     }
-    return lgl_api_settle(c, lgl_state_material(s, face, pname, v));
+    GLenum err = lgl_state_material(s, face, pname, v);
+    if (err == GL_NO_ERROR)
+        return lgl_backend_material_forward(c);
+    return lgl_api_settle(c, err);
 }
 
 void lgl_h_glMaterialfv(GLenum face, GLenum pname, const GLfloat *params)

@@ -37,4 +37,18 @@ void lgl_emit_lit(struct lgl_context *c, const lgl_emit_call *e);
  * backend) or off (litgl lights, backend lighting off). */
 void lgl_backend_sync_bypass(struct lgl_context *c, bool bypass);
 
+/* The backend's material (src/backend/material.c).  While litgl lights,
+ * the backend's lighting is off and nothing draws with its material; only
+ * the backend's own lighting (bypass) and programs (GLSL's gl_FrontMaterial,
+ * ARB programs' state.material) read it.  So an accepted glMaterial is
+ * forwarded only while one of those may read it (true); otherwise the
+ * backend's copy is marked stale (false) and handed over whole by
+ * lgl_backend_material_follow when a reader appears. */
+bool lgl_backend_material_forward(struct lgl_context *c);
+/* After anything that may start a reader (a program bound or enabled, an
+ * attribute group popped, bypass on): the stale material handed over. */
+void lgl_backend_material_follow(struct lgl_context *c);
+/* Both faces' material handed to the backend now. */
+void lgl_backend_material_sync(struct lgl_context *c);
+
 #endif

@@ -231,17 +231,6 @@ void lgl_backend_return_arrays(lgl_context *c)
         gl->LockArraysEXT(s->array_lock.first, s->array_lock.count);
 }
 
-static void material_to_backend(const lgl_gl_table *gl, GLenum face, const lgl_material_params *m)
-{
-    const double *v[4] = {m->emission, m->ambient, m->diffuse, m->specular};
-    static const GLenum pname[4] = {GL_EMISSION, GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR};
-    for (int k = 0; k < 4; k++) {
-        GLfloat f[4] = {(GLfloat)v[k][0], (GLfloat)v[k][1], (GLfloat)v[k][2], (GLfloat)v[k][3]};
-        gl->Materialfv(face, pname[k], f);
-    }
-    gl->Materialf(face, GL_SHININESS, (GLfloat)m->shininess);
-}
-
 void lgl_backend_sync_bypass(lgl_context *c, bool bypass)
 {
     const lgl_gl_table *gl = &c->gl;
@@ -249,8 +238,7 @@ void lgl_backend_sync_bypass(lgl_context *c, bool bypass)
     lgl_arrays_settle(c); /* bypassed draws are the backend's own */
     /* Materials first: with colour material on in the backend, the
      * backend would overwrite them from its current colour anyway. */
-    material_to_backend(gl, GL_FRONT, &s->env.material[0]);
-    material_to_backend(gl, GL_BACK, &s->env.material[1]);
+    lgl_backend_material_sync(c);
     set_cap(gl, GL_LIGHTING, bypass && s->lighting);
     set_cap(gl, GL_COLOR_MATERIAL, bypass && s->color_material);
 }

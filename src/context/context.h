@@ -55,6 +55,11 @@ typedef struct lgl_context {
      * next (src/backend/emit.c); lgl_arrays_settle gives the program's
      * back before anything else reaches the backend. */
     bool color_lent;
+    /* glMaterial is not forwarded while nothing in the backend reads its
+     * material (src/backend/material.c): stale says the backend's may
+     * differ from litgl's; fragment_program_seen, GL_FRAGMENT_PROGRAM_ARB
+     * (its programs read state.material) was enabled once. */
+    bool material_stale, fragment_program_seen;
     lgl_state st;
     lgl_immediate imm;
     lgl_scratch scratch;
