@@ -86,7 +86,8 @@
 #define COLOUR_BOUND C(4)               /* plan.c FAST_COLOUR_BOUND */
 
 struct KN(block) {
-    int nv; /* vectors in use */
+    int nv;  /* vectors in use */
+    int nvp; /* nv rounded up to whole groups of PW (the pow stages) */
     /* the inputs, object coordinates, padded to whole vectors */
     V px[NV], py[NV], pz[NV], pw[NV], qx[NV], qy[NV], qz[NV];
     V col[4][NV]; /* current colour (colour material only), sanitised */
@@ -412,8 +413,11 @@ static void KN(load_component)(REAL *dst, const float *src, size_t start, int n,
 
 static void KN(load_block)(const lgl_vertex_batch *in, size_t start, int n, bool colours, struct KN(block) *b)
 {
-    b->nv = ((n + VN - 1) / VN + PW - 1) / PW * PW; /* whole groups of PW vectors */
-    int padded = b->nv * VN;
+    /* The per-vertex stages run over nv vectors; the pow stages take PW
+     * at a time, over nvp (a batch of 36 is 5 vectors of 8, not 6). */
+    b->nv = (n + VN - 1) / VN;
+    b->nvp = (b->nv + PW - 1) / PW * PW;
+    int padded = b->nvp * VN;
     /* The padding is an ordinary vertex, so the fast path accepts it. */
     KN(load_component)((REAL *)b->px, in->x, start, n, padded, C(0));
     KN(load_component)((REAL *)b->py, in->y, start, n, padded, C(0));
@@ -862,7 +866,7 @@ LGL_INLINE void KN(fast_light)(const struct lgl_plan_private *pp, const PLT *pl,
     }
 
     /* 2. the cone */
-    for (int j = 0; POS && SPOT && j < nv; j += PW) {
+    for (int j = 0; POS && SPOT && j < b->nvp; j += PW) {
         V c[PW], x[PW], pw[PW];
         EACH {
             c[k] = b->tlx[j + k] * C(sx) + b->tly[j + k] * C(sy) + b->tlz[j + k] * C(sz);
@@ -915,7 +919,7 @@ LGL_INLINE void KN(fast_light)(const struct lgl_plan_private *pp, const PLT *pl,
             continue;
         REAL e = half_const || phong ? f->shininess : f->half_shininess;
         REAL sign = face == 0 ? C(1) : C(-1);
-        for (int j = 0; j < nv; j += PW) {
+        for (int j = 0; j < b->nvp; j += PW) {
             V sp[PW];
             if (f->shiny)
                 KN(pow_n)(&b->tq[face][j], e, sp);
@@ -934,9 +938,23 @@ LGL_INLINE void KN(fast_light)(const struct lgl_plan_private *pp, const PLT *pl,
     KN(fast_light)(pp, pl, b, (v) & LGL_VARIANT_POSITIONAL, (v) & LGL_VARIANT_ATT, (v) & LGL_VARIANT_SPOT, \
                    (v) & LGL_VARIANT_SPEC)
 
+/* The vectors the pow stages read past nv: a direction, attenuation and
+ * n.L of 0, so that they compute nothing that is not 0 (never stored). */
+static void KN(zero_pow_tail)(struct KN(block) *b)
+{
+    for (int j = b->nv; j < b->nvp; j++) {
+        b->tlx[j] = b->tly[j] = b->tlz[j] = b->ta[j] = b->tndl[j] = VS(0);
+        b->tq[0][j] = b->tq[1][j] = VS(0);
+        for (int face = 0; face < 2; face++)
+            for (int c = 0; c < 3; c++)
+                b->spec[face][c][j] = VS(0);
+    }
+}
+
 static void KN(fast_lights)(const struct lgl_plan_private *pp, struct KN(block) *b)
 {
     const PR *p = PLAN_REAL(pp);
+    KN(zero_pow_tail)(b);
     for (int l = 0; l < pp->light_count; l++) {
         const PLT *pl = &p->light[l];
         switch (pl->variant) {
