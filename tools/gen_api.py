@@ -213,7 +213,19 @@ LENT_ARRAYS_BLIND = {
     "glPushMatrix", "glPopMatrix", "glTranslatef", "glTranslated", "glRotatef", "glRotated",
     "glScalef", "glScaled",
     "glMaterialf", "glMaterialfv", "glMateriali", "glMaterialiv",
+    # litgl's immediate-mode arrays stay lent too (emit.c): glBegin/glEnd
+    # settle themselves when the backend gets the block (src/vertex/
+    # immediate.c), and a list's commands each settle as their executors do.
+    "glBegin", "glEnd", "glCallList", "glCallLists",
 }
+
+
+# Current-value commands (glVertex, glNormal, glColor, glTexCoord, ...):
+# they change no client-array state and read none, so they are blind too.
+def lent_arrays_blind(name):
+    return name in LENT_ARRAYS_BLIND or bool(re.match(
+        r"gl(Vertex[234]|Normal3|Color[34]|SecondaryColor3|TexCoord[1234]|MultiTexCoord[1234]|"
+        r"FogCoord|EdgeFlag|Index)(b|s|i|f|d|ub|us|ui)?v?(ARB|EXT)?$", name))
 
 # Compiled commands that read pixels through the unpack pixel-store state:
 # the recorder keeps the state with the data, and replay restores it.
@@ -711,14 +723,14 @@ def executor(api, cmd):
     litgl's handled code, or the backend's function."""
     head = "%s lgl_x_%s(%s)\n{\n" % (cmd.ret, cmd.member, x_params(cmd))
     args = cmd.arg_list()
-    settle = ("    (void)lgl_c;\n" if cmd.name in LENT_ARRAYS_BLIND
+    settle = ("    (void)lgl_c;\n" if lent_arrays_blind(cmd.name)
               else "    lgl_arrays_settle(lgl_c);\n")
     if cmd.name in api.handled:
         return head + settle + "    %slgl_h_%s(%s);\n}\n\n" % (ret_prefix(cmd), cmd.name, args)
     target = api.handled_target(cmd)
     if target:
         return head + "    %slgl_x_%s(%s);\n}\n\n" % (ret_prefix(cmd), target[2:], c_args(cmd))
-    body = [] if cmd.name in LENT_ARRAYS_BLIND else [settle]
+    body = [] if lent_arrays_blind(cmd.name) else [settle]
     if not allowed_in_begin(cmd.name):
         body.append("    if (__builtin_expect(lgl_c->st.in_begin, 0)) {\n"
                     "        lgl_state_error(&lgl_c->st, GL_INVALID_OPERATION);\n"

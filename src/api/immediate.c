@@ -33,17 +33,23 @@ static bool backend_compiles_only(const lgl_context *c)
 void lgl_h_glBegin(GLenum mode)
 {
     lgl_context *c = lgl_cur();
+    /* Blind to lent arrays (tools/gen_api.py): every way but a lit block
+     * to the backend settles here or in lgl_vertex_begin. */
     if (backend_compiles_only(c)) {
+        lgl_arrays_settle(c);
         c->gl.Begin(mode);
         return;
     }
     if (!lgl_api_outside_begin(c))
         return;
     if (!lgl_valid_mode(mode)) {
+        lgl_arrays_settle(c);
         if (lgl_api_settle(c, GL_INVALID_ENUM))
             c->gl.Begin(mode);
         return;
     }
+    if (mode == GL_PATCHES)
+        lgl_arrays_settle(c);
     if (mode == GL_PATCHES && !c->bypass && !backend_begins_patches(c))
         return;
     lgl_vertex_begin(c, mode);
@@ -52,6 +58,8 @@ void lgl_h_glBegin(GLenum mode)
 void lgl_h_glEnd(void)
 {
     lgl_context *c = lgl_cur();
+    if (!c->st.in_begin)
+        lgl_arrays_settle(c); /* blind to lent arrays (tools/gen_api.py) */
     if (backend_compiles_only(c) && !c->st.in_begin) {
         c->gl.End();
         return;

@@ -8,7 +8,10 @@
  * but the colour array, which stays litgl's from one lit draw to the next
  * (a per-object program changes the backend's vertex arrays twice per
  * object otherwise) and is given back by lgl_backend_return_arrays the
- * moment anything else reaches the backend (context.h, lgl_arrays_settle). */
+ * moment anything else reaches the backend (context.h, lgl_arrays_settle).
+ * After a plain lit glBegin/glEnd the immediate-mode vertex, normal and
+ * texture arrays stay lent the same way (imm_lendable), so that the next
+ * object's glBegin/glEnd or glCallList need not set them up again. */
 #include "backend.h"
 #include "context.h"
 
@@ -79,9 +82,9 @@ static void restore_array(binder *b, GLenum cap, const lgl_client_array *a, GLui
  * array the program enabled is switched off for the draw.  A texture
  * unit, fog coordinate or edge flag litgl has no array for (unchanged
  * since glBegin) comes from the backend's current value. */
-static bool imm_texcoords(const lgl_immediate *im, int u)
+static bool imm_texcoords(bool tex0_constant, unsigned varied, int u)
 {
-    return (u == 0 && !im->tex0_constant) || (im->varied & (1u << u));
+    return (u == 0 && !tex0_constant) || (varied & (1u << u));
 }
 
 static void bind_immediate(const lgl_gl_table *gl, const lgl_state *s, const lgl_immediate *im)
@@ -91,7 +94,7 @@ static void bind_immediate(const lgl_gl_table *gl, const lgl_state *s, const lgl
     set_client(gl, GL_VERTEX_ARRAY, true);
     set_client(gl, GL_NORMAL_ARRAY, true);
     for (int u = 0; u < s->limits.max_texture_coords; u++) {
-        bool ours = imm_texcoords(im, u);
+        bool ours = imm_texcoords(im->tex0_constant, im->varied, u);
         if (!ours && !s->texcoord_array[u].enabled)
             continue;
         gl->ClientActiveTexture(GL_TEXTURE0 + u);
@@ -111,7 +114,7 @@ static void bind_immediate(const lgl_gl_table *gl, const lgl_state *s, const lgl
         set_client(gl, GL_INDEX_ARRAY, false);
 }
 
-static void unbind_immediate(binder *b, const lgl_state *s, const lgl_immediate *im)
+static void unbind_immediate(binder *b, const lgl_state *s, bool tex0_constant, unsigned varied)
 {
     const lgl_gl_table *gl = b->gl;
     restore_array(b, GL_VERTEX_ARRAY, &s->vertex_array, s->buffer_binding.vertex, gl->VertexPointer);
@@ -119,25 +122,25 @@ static void unbind_immediate(binder *b, const lgl_state *s, const lgl_immediate 
     gl->NormalPointer(s->normal_array.type, s->normal_array.stride, s->normal_array.ptr);
     set_client(gl, GL_NORMAL_ARRAY, s->normal_array.enabled);
     for (int u = 0; u < s->limits.max_texture_coords; u++) {
-        if (!imm_texcoords(im, u) && !s->texcoord_array[u].enabled)
+        if (!imm_texcoords(tex0_constant, varied, u) && !s->texcoord_array[u].enabled)
             continue;
         gl->ClientActiveTexture(GL_TEXTURE0 + u);
         restore_array(b, GL_TEXTURE_COORD_ARRAY, &s->texcoord_array[u], s->buffer_binding.texcoord[u],
                       gl->TexCoordPointer);
     }
     gl->ClientActiveTexture(GL_TEXTURE0 + s->client_active_texture);
-    if (im->varied & LGL_VARIED_FOG) {
+    if (varied & LGL_VARIED_FOG) {
         const lgl_client_array *f = &s->fog_coord_pointer;
         bind_to(b, s->buffer_binding.fog_coord);
         gl->FogCoordPointer(f->type ? f->type : GL_FLOAT, f->stride, f->ptr);
     }
-    if (s->fog_coord_array || (im->varied & LGL_VARIED_FOG))
+    if (s->fog_coord_array || (varied & LGL_VARIED_FOG))
         set_client(gl, GL_FOG_COORD_ARRAY, s->fog_coord_array);
-    if (im->varied & LGL_VARIED_EDGE) {
+    if (varied & LGL_VARIED_EDGE) {
         bind_to(b, s->buffer_binding.edge_flag);
         gl->EdgeFlagPointer(s->edge_flag_pointer.stride, s->edge_flag_pointer.ptr);
     }
-    if (s->edge_flag_array || (im->varied & LGL_VARIED_EDGE))
+    if (s->edge_flag_array || (varied & LGL_VARIED_EDGE))
         set_client(gl, GL_EDGE_FLAG_ARRAY, s->edge_flag_array);
     if (s->index_array)
         set_client(gl, GL_INDEX_ARRAY, true);
@@ -169,6 +172,28 @@ static void two_sided(lgl_context *c, const lgl_emit_call *e)
     gl->Disable(GL_CULL_FACE);
 }
 
+/* Immediate-mode arrays may stay lent after the draw when they are the
+ * plain set (no varied unit, fog or edge flag), one pass draws them, and
+ * no lock could cache them. */
+static bool imm_lendable(const lgl_state *s, const lgl_emit_call *e)
+{
+    return e->imm && e->imm->varied == 0 && !e->back && !s->array_lock.locked;
+}
+
+/* True when the backend already has exactly these immediate arrays. */
+static bool imm_already_lent(const lgl_context *c, const lgl_immediate *im)
+{
+    const struct lgl_imm_lent *l = &c->imm_lent;
+    return l->active && im->varied == 0 && l->tex0_constant == im->tex0_constant && l->pos == im->pos &&
+           l->nrm == im->nrm && (im->tex0_constant || l->tex == im->tex);
+}
+
+static void give_back_immediate(lgl_context *c, binder *b)
+{
+    unbind_immediate(b, &c->st, c->imm_lent.tex0_constant, 0);
+    c->imm_lent.active = false;
+}
+
 void lgl_emit_lit(lgl_context *c, const lgl_emit_call *e)
 {
     const lgl_gl_table *gl = &c->gl;
@@ -184,7 +209,12 @@ void lgl_emit_lit(lgl_context *c, const lgl_emit_call *e)
     bool unbind_elements = e->client_indices && s->buffer_binding.element;
     if (unbind_elements)
         gl->BindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
-    if (e->imm)
+    bool reuse = e->imm && imm_already_lent(c, e->imm);
+    if (c->imm_lent.active && !reuse) {
+        give_back_immediate(c, &b);
+        bind_to(&b, 0);
+    }
+    if (e->imm && !reuse)
         bind_immediate(gl, s, e->imm);
     if (!c->color_lent)
         set_client(gl, GL_COLOR_ARRAY, true);
@@ -208,8 +238,12 @@ void lgl_emit_lit(lgl_context *c, const lgl_emit_call *e)
     if (separate || s->secondary_array.enabled)
         restore_array(&b, GL_SECONDARY_COLOR_ARRAY, &s->secondary_array, s->buffer_binding.secondary,
                       gl->SecondaryColorPointer);
-    if (e->imm)
-        unbind_immediate(&b, s, e->imm);
+    if (imm_lendable(s, e)) {
+        c->imm_lent = (struct lgl_imm_lent){.active = true, .tex0_constant = e->imm->tex0_constant,
+                                            .pos = e->imm->pos, .nrm = e->imm->nrm, .tex = e->imm->tex};
+    } else if (e->imm) {
+        unbind_immediate(&b, s, e->imm->tex0_constant, e->imm->varied);
+    }
     bind_to(&b, s->buffer_binding.array);
     if (unbind_elements)
         gl->BindBuffer(GL_ELEMENT_ARRAY_BUFFER, s->buffer_binding.element);
@@ -225,6 +259,8 @@ void lgl_backend_return_arrays(lgl_context *c)
     if (s->array_lock.locked)
         gl->UnlockArraysEXT();
     binder b = {.gl = gl, .bound = s->buffer_binding.array};
+    if (c->imm_lent.active)
+        give_back_immediate(c, &b);
     restore_array(&b, GL_COLOR_ARRAY, &s->color_array, s->buffer_binding.color, gl->ColorPointer);
     bind_to(&b, s->buffer_binding.array);
     if (s->array_lock.locked)

@@ -55,6 +55,14 @@ typedef struct lgl_context {
      * next (src/backend/emit.c); lgl_arrays_settle gives the program's
      * back before anything else reaches the backend. */
     bool color_lent;
+    /* Also lent, after a lit glBegin/glEnd of vertices, normals and unit
+     * 0's coordinates only: litgl's immediate-mode arrays as the vertex,
+     * normal and (tex0_constant false) unit 0 arrays, these pointers;
+     * color_lent is set with it, and the same settle gives them back. */
+    struct lgl_imm_lent {
+        bool active, tex0_constant;
+        const float *pos, *nrm, *tex;
+    } imm_lent;
     /* glMaterial is not forwarded while nothing in the backend reads its
      * material (src/backend/material.c): stale says the backend's may
      * differ from litgl's; fragment_program_seen, GL_FRAGMENT_PROGRAM_ARB

@@ -323,6 +323,7 @@ void lgl_h_glCallList(GLuint list)
 {
     lgl_context *c = lgl_cur();
     if (c->bypass) {
+        lgl_arrays_settle(c); /* blind to lent arrays (tools/gen_api.py) */
         c->gl.CallList(list);
         return;
     }
@@ -355,6 +356,7 @@ void lgl_h_glCallLists(GLsizei n, GLenum type, const void *lists)
 {
     lgl_context *c = lgl_cur();
     if (c->bypass) {
+        lgl_arrays_settle(c); /* blind to lent arrays (tools/gen_api.py) */
         c->gl.CallLists(n, type, lists);
         return;
     }

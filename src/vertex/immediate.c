@@ -80,6 +80,7 @@ void lgl_vertex_begin(lgl_context *c, GLenum mode)
     lgl_eval_invalidate(im->eval);
     c->st.in_begin = true;
     if (!im->buffering) {
+        lgl_arrays_settle(c); /* glBegin is blind to lent arrays: the backend draws this block */
         if (im->from_list && mode == GL_QUADS)
             backend_list_begin(c);
         c->gl.Begin(mode);
@@ -238,6 +239,7 @@ void lgl_vertex_end(lgl_context *c)
     lgl_state *s = &c->st;
     s->in_begin = false;
     if (!im->buffering) {
+        lgl_arrays_settle(c);
         c->gl.End();
         if (im->in_backend_list) {
             c->gl.EndList();
