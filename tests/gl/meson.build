@@ -5,7 +5,7 @@ gl_harness = static_library('gl_harness', 'harness.c',
 
 gl_test_deps = [litgl_dep, light_dep, lit_state_dep.partial_dependency(includes: true), osmesa_dep, m_dep]
 
-foreach t : ['parity', 'state', 'departures', 'dlist', 'attrib', 'pixels', 'sources', 'immediate', 'raster', 'eval', 'client_attrib', 'twoside', 'buffer_writes', 'dlist_pbo', 'leniency', 'dlist_commands', 'dlist_draws', 'setters', 'dlist_blocks', 'lit_draws', 'dlist_nested_begin', 'material_backend']
+foreach t : ['parity', 'state', 'departures', 'dlist', 'attrib', 'pixels', 'sources', 'immediate', 'raster', 'eval', 'client_attrib', 'twoside', 'buffer_writes', 'dlist_pbo', 'leniency', 'dlist_commands', 'dlist_draws', 'setters', 'dlist_blocks', 'lit_draws', 'dlist_nested_begin', 'material_backend', 'lent_immediate']
   exe = executable('test_' + t, 'test_' + t + '.c',
     link_with: gl_harness,
     dependencies: gl_test_deps)
