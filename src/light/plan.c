@@ -34,13 +34,31 @@ static float to_float(double x)
     return (float)x;
 }
 
+/* Two doubles at a time (one SSE2 register), for the plan update a
+ * program may make per object (GCC vector extensions; the compiler does
+ * not vectorize the scalar loops at -O2). */
+typedef double v2d __attribute__((vector_size(16)));
+typedef float v2f __attribute__((vector_size(8)));
+typedef long long v2l __attribute__((vector_size(16)));
+
+static v2d v2d_load(const double *p)
+{
+    v2d x;
+    memcpy(&x, p, sizeof x);
+    return x;
+}
+
+static v2d v2d_abs(v2d x) { return (v2d)((v2l)x & 0x7fffffffffffffffLL); }
+
 /* A term that is fixed by the state: clamped like light_term in the
  * reference (NaN -> 0, +-Inf -> +-BIG). */
 static double fixed_term(double t)
 {
     if (isnan(t))
         return 0.0;
-    return fmin(fmax(t, -LGL_LIGHT_BIG), LGL_LIGHT_BIG);
+    /* fmin(fmax(t, -BIG), BIG) for t not NaN, as comparisons (fmin and
+     * fmax are libm calls here) */
+    return t < -LGL_LIGHT_BIG ? -LGL_LIGHT_BIG : t > LGL_LIGHT_BIG ? LGL_LIGHT_BIG : t;
 }
 
 static void compile_normal_matrix(const lgl_env *env, struct lgl_plan_private *p)
@@ -63,7 +81,7 @@ static void compile_normal_matrix(const lgl_env *env, struct lgl_plan_private *p
         double m = 0.0;
         for (int r = 0; r < 3; r++)
             for (int c = 0; c < 3; c++)
-                m = fmax(m, fabs(N[r][c]));
+                m = fabs(N[r][c]) > m ? fabs(N[r][c]) : m; /* fmax, NaN skipped */
         scale = 1.0 / m;
     } else if (env->rescale_normal) {
         /* Folded in double: for a modelview scaled by s, N ~ 1/s and the
@@ -257,10 +275,18 @@ static int light_variant(unsigned bits)
  * as fmax skips it. */
 static double max_abs(const double *v, int n)
 {
-    double m = 0.0;
-    for (int i = 0; i < n; i++)
-        m = fabs(v[i]) > m ? fabs(v[i]) : m;
-    return m;
+    /* two lanes of the same comparison, then across them */
+    v2d m = {0.0, 0.0};
+    int i = 0;
+    for (; i + 2 <= n; i += 2) {
+        v2d a = v2d_abs(v2d_load(v + i));
+        v2l gt = a > m; /* false for NaN: skipped */
+        m = (v2d)(((v2l)a & gt) | ((v2l)m & ~gt));
+    }
+    double r = m[0] > m[1] ? m[0] : m[1];
+    for (; i < n; i++)
+        r = fabs(v[i]) > r ? fabs(v[i]) : r;
+    return r;
 }
 
 /* fmax(m, x) for m never NaN, as a comparison (a NaN x is skipped, as
@@ -295,7 +321,19 @@ static bool plan_fast_path(const struct lgl_plan_private *p)
 
 static void to_float_n(float *dst, const double *src, int n)
 {
-    for (int i = 0; i < n; i++)
+    int i = 0;
+    for (; i + 2 <= n; i += 2) {
+        v2d x = v2d_load(src + i);
+        v2l big = v2d_abs(x) > FLT_MAX; /* false for NaN: it converts as itself */
+        if (big[0] | big[1]) {
+            dst[i] = to_float(src[i]);
+            dst[i + 1] = to_float(src[i + 1]);
+        } else {
+            v2f f = __builtin_convertvector(x, v2f);
+            memcpy(dst + i, &f, sizeof f);
+        }
+    }
+    for (; i < n; i++)
         dst[i] = to_float(src[i]);
 }
 
