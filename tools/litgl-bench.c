@@ -171,7 +171,7 @@ static void print_tables(const bench_options *o, const bench_results *r)
 }
 
 /* The gnuplot data and script; then gnuplot itself. */
-static int plot(const bench_options *o, const bench_results *r)
+static int plot(const bench_options *o, const bench_results *r, const bench_small_results *small)
 {
     char path[4096];
     snprintf(path, sizeof path, "%s/bench-plot.dat", o->out);
@@ -192,6 +192,10 @@ static int plot(const bench_options *o, const bench_results *r)
         fprintf(d, "\"litgl %s\" %g %g %g\n", precision_names[p], r->frame_ms[SCENE_SPHERE8][p],
                 r->vertex_error_max[p] > 1e-6 ? r->vertex_error_max[p] : 1e-6, r->image_error_mean[p]);
     fprintf(d, "\"Mesa\" %g NaN %g\n", r->frame_ms[SCENE_SPHERE8][MODE_MESA_LIT], r->image_error_mean[MODE_MESA_LIT]);
+    fprintf(d, "\n\n# small draws: path MesaUnlit MesaLit litglLit (CPU ms per frame)\n");
+    for (int p = 0; p < SMALL_PATH_COUNT; p++)
+        fprintf(d, "\"%s\" %g %g %g\n", bench_small_path_names[p], small->ms[p][SMALL_MESA_UNLIT],
+                small->ms[p][SMALL_MESA_LIT], small->ms[p][SMALL_LITGL]);
     fclose(d);
 
     snprintf(path, sizeof path, "%s/bench.gp", o->out);
@@ -199,9 +203,9 @@ static int plot(const bench_options *o, const bench_results *r)
     if (!g)
         return -1;
     fprintf(g,
-            "set terminal pngcairo size 1500,480 font 'sans,10'\n"
+            "set terminal pngcairo size 2000,480 font 'sans,10'\n"
             "set output '%s/litgl-bench.png'\n"
-            "set multiplot layout 1,3\n"
+            "set multiplot layout 1,4\n"
             "set style data histograms\nset style histogram clustered gap 1\n"
             "set style fill solid 0.8 border -1\nset grid ytics\nset key top left\n"
             "set title 'kernel throughput, one core (%s)'\nset ylabel 'G vertex.lights / s'\nset yrange [0:*]\n"
@@ -218,8 +222,14 @@ static int plot(const bench_options *o, const bench_results *r)
             "plot '%s/bench-plot.dat' index 2 using 2:3 with points pt 7 ps 1.5 title 'per vertex, max vs double reference',"
             " '' index 2 using 2:4 with points pt 5 ps 1.5 title 'per image, mean vs Phong oracle',"
             " '' index 2 using 2:4:1 with labels offset 0,1 notitle\n"
+            "unset logscale y\nunset xlabel\nset style data histograms\nset key top left\n"
+            "set title 'small draws: %d objects of %d vertices, one core'\nset ylabel 'CPU ms per frame'\n"
+            "set yrange [0:*]\n"
+            "plot '%s/bench-plot.dat' index 3 using 2:xtic(1) title 'Mesa unlit', '' index 3 using 3 title 'Mesa lit',"
+            " '' index 3 using 4 title 'litgl lit'\n"
             "unset multiplot\n",
-            o->out, lgl_isa_name(lgl_isa_selected()), o->out, o->width, o->height, o->out, o->out);
+            o->out, lgl_isa_name(lgl_isa_selected()), o->out, o->width, o->height, o->out, o->out, small->objects,
+            small->vertices, o->out);
     fclose(g);
     char cmd[4200];
     snprintf(cmd, sizeof cmd, "gnuplot '%s'", path);
@@ -286,5 +296,5 @@ int main(int argc, char **argv)
     print_tables(&o, &r);
     bench_small_print(&o, &small);
     bench_trade_print(&o, &tr);
-    return plot(&o, &r) || bench_trade_plot(&o, &tr) ? 1 : 0;
+    return plot(&o, &r, &small) || bench_trade_plot(&o, &tr) ? 1 : 0;
 }

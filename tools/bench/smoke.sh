@@ -16,6 +16,7 @@ head -c 8 "$out/litgl-bench.png" | od -An -tx1 | tr -d ' \n' | grep -q '^89504e4
     { echo "litgl-bench.png is not a PNG"; exit 1; }
 [ "$(wc -c < "$out/litgl-bench.png")" -gt 10000 ] || { echo "litgl-bench.png is too small"; exit 1; }
 grep -q "Targets" "$out.log"
+grep -q "^# small draws" "$out/bench-plot.dat" || { echo "bench-plot.dat: no small-draw block"; exit 1; }
 head -c 8 "$out/litgl-trade.png" | od -An -tx1 | tr -d ' \n' | grep -q '^89504e470d0a1a0a$' ||
     { echo "litgl-trade.png is not a PNG"; exit 1; }
 grep -q "Wobble" "$out.log"
