@@ -22,6 +22,7 @@ litgl_sources = files(
   'dlist/compsize.c',
   'dlist/dlist.c',
   'dlist/dlist_block.c',
+  'dlist/list_forms.c',
   'dlist/record_arrays.c',
   'dlist/record_generic.c',
   'state/arrays.c',

@@ -201,6 +201,16 @@ HAND_RECORDED = {
     "glDrawElementsBaseVertex", "glDrawRangeElementsBaseVertex", "glMultiDrawElementsBaseVertex",
 }
 
+# Compiled commands Mesa's lists hold in another form than the call (a
+# record a texture, none, a record moved): while a list is compiled the
+# entry point hands them to lgl_dl_form_<Name> (src/dlist/list_forms.c),
+# which records that form through the generated recorders (issue 15).
+LIST_FORMS = {
+    "glProgramEnvParameters4fvEXT", "glProgramLocalParameters4fvEXT",
+    "glPrioritizeTextures", "glPrioritizeTexturesEXT", "glShadeModel", "glCallList", "glCallLists",
+    "glBindFragmentShaderATI", "glSetFragmentShaderConstantATI",
+}
+
 # Commands whose executors do not give the program's colour array back to
 # the backend before they run (src/backend/emit.c lends litgl's from one lit
 # draw to the next): they neither read nor change client-array state.  The
@@ -698,10 +708,16 @@ def entry_point(api, cmd):
                    "        lgl_state_error(&lgl_c->st, GL_INVALID_OPERATION); /* as Mesa's lists */\n"
                    "        %s\n    }\n" % ret_nothing(cmd))
     elif cmd.compiled():
+        # Bypassed, the backend's GL_COMPILE list takes the command and runs
+        # nothing: litgl's own state must not move either (issue 15).
+        out.append("    if (__builtin_expect(lgl_c->dl.backend_compile_only, 0)) {\n"
+                   "        if (lgl_c->gl.%s)\n            %slgl_c->gl.%s(%s);\n        %s\n    }\n"
+                   % (cmd.member, ret_prefix(cmd), cmd.member, cmd.arg_list(), ret_nothing(cmd)))
         out.append("    if (__builtin_expect(lgl_c->dl.compiling, 0)) {\n%s"
                    "        %s(%s);\n"
                    "        if (!lgl_c->dl.execute)\n            %s\n    }\n"
-                   % (compile_check(cmd), recorder_name(api, cmd), c_args(cmd), ret_nothing(cmd)))
+                   % (compile_check(cmd), "lgl_dl_form_" + cmd.member if cmd.name in LIST_FORMS
+                      else recorder_name(api, cmd), c_args(cmd), ret_nothing(cmd)))
     out.append("    %slgl_x_%s(%s);\n}\n\n" % (ret_prefix(cmd), cmd.member, c_args(cmd)))
     return "".join(out)
 
@@ -719,8 +735,8 @@ def executor(api, cmd):
     if target:
         return head + "    %slgl_x_%s(%s);\n}\n\n" % (ret_prefix(cmd), target[2:], c_args(cmd))
     body = [] if cmd.name in LENT_ARRAYS_BLIND else [settle]
-    if not allowed_in_begin(cmd.name):
-        body.append("    if (__builtin_expect(lgl_c->st.in_begin, 0)) {\n"
+    if not allowed_in_begin(cmd.name):  # bypassed, the backend judges (its C&E list records it)
+        body.append("    if (__builtin_expect(lgl_c->st.in_begin, 0) && !lgl_c->bypass) {\n"
                     "        lgl_state_error(&lgl_c->st, GL_INVALID_OPERATION);\n"
                     "        %s\n    }\n" % ret_nothing(cmd))
     body.append("    if (!lgl_c->gl.%s)\n        %s\n" % (cmd.member, ret_nothing(cmd)))
@@ -761,6 +777,9 @@ typedef struct lgl_context lgl_context;
     for n in sorted(HAND_RECORDED):
         c = api.every[n]
         out.append("void lgl_dl_rec_%s(%s); /* hand-written */\n" % (c.member, x_params(c)))
+    for n in sorted(LIST_FORMS):
+        c = api.every[n]
+        out.append("void lgl_dl_form_%s(%s); /* src/dlist/list_forms.c */\n" % (c.member, x_params(c)))
     out.append("""
 /* Replays one record of a generated recorder (src/dlist calls it). */
 void lgl_dl_replay_record(lgl_context *lgl_c, unsigned command, const unsigned char *data);

@@ -57,8 +57,10 @@ GLboolean lgl_h_glIsEnabled(GLenum cap)
     lgl_context *c = lgl_cur();
     if (!lgl_api_outside_begin(c) || lgl_cae_refuse(c))
         return GL_FALSE;
+    /* Bypassed, the backend's own lists run without litgl seeing them:
+     * its answer is the one that holds. */
     bool on;
-    if (lgl_state_is_enabled(&c->st, cap, &on))
+    if (!c->bypass && lgl_state_is_enabled(&c->st, cap, &on))
         return on ? GL_TRUE : GL_FALSE;
     return c->gl.IsEnabled(cap);
 }

@@ -212,8 +212,16 @@ static bool query(bool material, GLenum which, GLenum pname, double v[4], int *n
     return err == GL_NO_ERROR;
 }
 
+/* Bypassed, the backend answers the queries: its own lists change its
+ * lights and materials without litgl seeing them. */
+static bool backend_answers(void) { return lgl_cur()->bypass; }
+
 void lgl_h_glGetLightfv(GLenum l, GLenum pname, GLfloat *params)
 {
+    if (backend_answers()) {
+        lgl_cur()->gl.GetLightfv(l, pname, params);
+        return;
+    }
     double v[4];
     int n;
     if (query(false, l, pname, v, &n))
@@ -223,6 +231,10 @@ void lgl_h_glGetLightfv(GLenum l, GLenum pname, GLfloat *params)
 
 void lgl_h_glGetLightiv(GLenum l, GLenum pname, GLint *params)
 {
+    if (backend_answers()) {
+        lgl_cur()->gl.GetLightiv(l, pname, params);
+        return;
+    }
     double v[4];
     int n;
     if (query(false, l, pname, v, &n))
@@ -232,6 +244,10 @@ void lgl_h_glGetLightiv(GLenum l, GLenum pname, GLint *params)
 
 void lgl_h_glGetMaterialfv(GLenum face, GLenum pname, GLfloat *params)
 {
+    if (backend_answers()) {
+        lgl_cur()->gl.GetMaterialfv(face, pname, params);
+        return;
+    }
     double v[4];
     int n;
     if (query(true, face, pname, v, &n))
@@ -241,6 +257,10 @@ void lgl_h_glGetMaterialfv(GLenum face, GLenum pname, GLfloat *params)
 
 void lgl_h_glGetMaterialiv(GLenum face, GLenum pname, GLint *params)
 {
+    if (backend_answers()) {
+        lgl_cur()->gl.GetMaterialiv(face, pname, params);
+        return;
+    }
     double v[4];
     int n;
     if (query(true, face, pname, v, &n))

@@ -206,7 +206,10 @@ static void catch_up(lgl_context *c)
         memcpy(head, l->data + m->scanned, sizeof head);
         unsigned char payload[8] = {0};
         memcpy(payload, l->data + m->scanned + 8, head[1] < 8 ? head[1] : 8);
+        bool was_open = m->in_prim;
         model_record(m, head[0], payload, c->dl.execute);
+        if (m->in_prim && !was_open)
+            m->begin_at = m->scanned;
         m->scanned += 8 + ((head[1] + 7) & ~(size_t)7);
     }
 }
@@ -238,6 +241,24 @@ bool lgl_cae_backend_inside(lgl_context *c)
     return c->dl.cae.inside;
 }
 
+bool lgl_cae_list_open(lgl_context *c, size_t *begin_at)
+{
+    if (!c->dl.compiling)
+        return false;
+    catch_up(c);
+    if (begin_at)
+        *begin_at = c->dl.cae.begin_at;
+    return c->dl.cae.in_prim;
+}
+
+void lgl_cae_moved_before_block(lgl_context *c, size_t bytes)
+{
+    /* The moved record is left unmodelled: in Mesa's store it flushes
+     * nothing, inside a primitive. */
+    c->dl.cae.begin_at += bytes;
+    c->dl.cae.scanned = c->dl.building ? c->dl.building->size : 0;
+}
+
 bool lgl_cae_refuse(lgl_context *c)
 {
     if (!lgl_cae_backend_inside(c))
@@ -251,13 +272,16 @@ bool lgl_cae_refuse(lgl_context *c)
 void lgl_h_glShadeModel(GLenum mode)
 {
     lgl_context *c = lgl_cur();
-    if (c->st.in_begin) { /* as the forwarder did */
+    if (c->st.in_begin && !c->bypass) { /* as the forwarder does */
         lgl_state_error(&c->st, GL_INVALID_OPERATION);
         return;
     }
     bool refused = lgl_cae_refuse(c);
-    if (c->dl.compiling) /* Mesa compiles its store after running glShadeModel */
+    /* Mesa compiles its store after running glShadeModel, unless its list
+     * dropped the command (list_forms.c). */
+    if (c->dl.compiling && !c->dl.cae.shade_dropped)
         flush(&c->dl.cae, c->dl.execute);
+    c->dl.cae.shade_dropped = false;
     if (refused || !c->gl.ShadeModel)
         return;
     c->gl.ShadeModel(mode);

@@ -16,6 +16,7 @@
 #ifndef LITGL_CAE_WINDOW_H
 #define LITGL_CAE_WINDOW_H
 
+#include <GL/gl.h>
 #include <stdbool.h>
 #include <stddef.h>
 
@@ -30,6 +31,9 @@ typedef struct lgl_cae_model {
     bool used;                             /* the store holds a primitive or a vertex */
     bool in_prim;                          /* a glBegin compiled without its glEnd */
     bool inside;                           /* Mesa's executor is inside glBegin/glEnd */
+    size_t begin_at;                       /* the record of the open glBegin (in_prim) */
+    GLenum shade_model;                    /* what Mesa's list believes (list_forms.c) */
+    bool shade_dropped;                    /* the last glShadeModel was not compiled */
 } lgl_cae_model;
 
 /* glNewList: a fresh store. */
@@ -44,5 +48,12 @@ bool lgl_cae_backend_inside(struct lgl_context *c);
 /* If so, the command's GL_INVALID_OPERATION is recorded and true returned:
  * the caller does nothing more. */
 bool lgl_cae_refuse(struct lgl_context *c);
+/* While a list is compiled: whether its own glBegin is open (a valid one
+ * compiled without its glEnd yet: Mesa's vertex store is inside a
+ * primitive), and the offset of that glBegin's record. */
+bool lgl_cae_list_open(struct lgl_context *c, size_t *begin_at);
+/* The record just appended, of `bytes`, was moved before the open glBegin
+ * (list_forms.c). */
+void lgl_cae_moved_before_block(struct lgl_context *c, size_t bytes);
 
 #endif

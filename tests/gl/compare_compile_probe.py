@@ -11,7 +11,7 @@ crashes or hangs is that case's answer ("died:..."), and the probe is
 run again from the next case.
 
 Usage: compare_compile_probe.py --mesa PROBE --litgl PROBE [--only PREFIX,...]
-       [--known FILE] [--save DIR]
+       [--kinds PREFIX,...] [--known FILE] [--save DIR]
 Exit status 1 when some case differs (each is listed), except the known
 differences FILE names with their reasons ("NAME KIND RUN reason" a line;
 a known one that no longer differs is a failure too, so the list stays
@@ -24,13 +24,21 @@ import subprocess
 import sys
 
 
+KINDS = None  # --kinds: the case kinds to run, or every kind
+
+
+def filters(only):
+    """The probe's arguments that select commands and kinds."""
+    return (["--only", only] if only else []) + (["--kinds", KINDS] if KINDS else [])
+
+
 def run(probe, env_extra, only, log):
     """{case index: (name, kind, answer)} for every case the probe has."""
     # No rasterizer or lighting threads: a context a case is cheap.
     env = dict(os.environ, LP_NUM_THREADS="0", LITGL_OVERLAP="0", **env_extra)
     results, start = {}, 0
     while True:
-        args = [probe, "--start", str(start)] + (["--only", only] if only else [])
+        args = [probe, "--start", str(start)] + filters(only)
         p = subprocess.run(args, env=env, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
                            text=True, check=False)
         last = start - 1
@@ -59,7 +67,7 @@ def run(probe, env_extra, only, log):
 
 def next_case(probe, last, only):
     """(index, name, kind) of the first case after `last` the probe runs."""
-    args = [probe, "--start", str(last + 1), "--list"] + (["--only", only] if only else [])
+    args = [probe, "--start", str(last + 1), "--list"] + filters(only)
     out = subprocess.run(args, stdout=subprocess.PIPE, text=True, check=False).stdout.split()
     return (int(out[0]), out[1], out[2]) if len(out) >= 3 else None
 
@@ -69,9 +77,12 @@ def main():
     ap.add_argument("--mesa", required=True)
     ap.add_argument("--litgl", required=True)
     ap.add_argument("--only")
+    ap.add_argument("--kinds", help="run only these case kinds (prefixes: list,begin,outer)")
     ap.add_argument("--save", help="write each run's answers into this folder")
     ap.add_argument("--known", help="known differences, each with its reason")
     a = ap.parse_args()
+    global KINDS
+    KINDS = a.kinds
     known = set()
     if a.known:
         with open(a.known, encoding="utf-8") as f:
@@ -104,8 +115,10 @@ def main():
                 else:
                     bad += 1
                     print(what)
+    kinds = [p for p in (a.kinds or "").split(",") if p]
     for k in sorted(known - seen_known):
-        if not selected or any(k[0].startswith(p) for p in selected):
+        if (not selected or any(k[0].startswith(p) for p in selected)) and \
+                (not kinds or any(k[1].startswith(p) for p in kinds)):
             bad += 1
             print("STALE known difference %s %s %s: litgl now gives Mesa's answer" % k)
     print("%d cases; %d differ from Mesa alone (%d known, listed); %d cases crash Mesa alone, not compared"

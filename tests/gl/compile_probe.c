@@ -14,11 +14,14 @@
  * cannot leak state into the next case; a crash or a hang (20 s) ends
  * the process, and the driver runs it again from the next case.
  *
- * Usage: compile-probe [--only PREFIX,...] [--start CASE] [--list]
- * (--list names the cases instead of running them)
+ * Usage: compile-probe [--only PREFIX,...] [--kinds PREFIX,...] [--start CASE] [--list]
+ * (--kinds runs only the kinds named, as prefixes of KIND; --list names
+ * the cases instead of running them)
  * Output: one line a case, "CASE NAME KIND NOW END CALL" (KIND list0,
- * list1, begin0, begin1: outside or inside glBegin, all-zero or all-one
- * arguments). */
+ * list1, begin0, begin1: outside or inside the list's glBegin; outer0,
+ * outer1: the list called between the program's glBegin and glEnd, where
+ * Mesa's replay runs some commands and refuses others; all-zero or
+ * all-one arguments). */
 #define _POSIX_C_SOURCE 200809L
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
@@ -38,16 +41,19 @@ static unsigned char scratch[SCRATCH] __attribute__((aligned(64)));
 
 typedef struct probe_case {
     const char *name;
-    bool in_begin;
+    bool in_begin;  /* the list's own glBegin/glEnd around the command */
+    bool outer;     /* the list called between the program's glBegin and glEnd */
     long i;
     double f;
 } probe_case;
 
 static const probe_case cases[] = {
-    {"list0", false, 0, 0.0},
-    {"list1", false, 1, 1.0},
-    {"begin0", true, 0, 0.0},
-    {"begin1", true, 1, 1.0},
+    {"list0", false, false, 0, 0.0},
+    {"list1", false, false, 1, 1.0},
+    {"begin0", true, false, 0, 0.0},
+    {"begin1", true, false, 1, 1.0},
+    {"outer0", false, true, 0, 0.0},
+    {"outer1", false, true, 1, 1.0},
 };
 
 /* The case in this (child) process: the three errors, as text. */
@@ -62,7 +68,11 @@ static void run_case(const probe_command *cmd, void *fn, const probe_case *pc, c
         glEnd();
     glEndList();
     GLenum at_end = glGetError();
+    if (pc->outer)
+        glBegin(GL_POINTS);
     glCallList(1);
+    if (pc->outer)
+        glEnd();
     GLenum at_call = glGetError();
     snprintf(out, n, "0x%04x 0x%04x 0x%04x", now, at_end, at_call);
 }
@@ -108,7 +118,7 @@ static bool selected(const char *only, const char *name)
 
 int main(int argc, char **argv)
 {
-    const char *only = NULL;
+    const char *only = NULL, *kinds = NULL;
     int first = 0;
     bool list = false;
     for (int a = 1; a < argc; a++) {
@@ -116,6 +126,8 @@ int main(int argc, char **argv)
             list = true;
         else if (strcmp(argv[a], "--only") == 0 && a + 1 < argc)
             only = argv[++a];
+        else if (strcmp(argv[a], "--kinds") == 0 && a + 1 < argc)
+            kinds = argv[++a];
         else if (strcmp(argv[a], "--start") == 0 && a + 1 < argc)
             first = atoi(argv[++a]);
     }
@@ -124,7 +136,9 @@ int main(int argc, char **argv)
         if (!selected(only, probe_commands[k].name))
             continue;
         for (int j = 0; j < ncases; j++)
-            if (k * ncases + j >= first && list)
+            if (!selected(kinds, cases[j].name))
+                continue;
+            else if (k * ncases + j >= first && list)
                 printf("%d %s %s\n", k * ncases + j, probe_commands[k].name, cases[j].name);
             else if (k * ncases + j >= first)
                 probe(k * ncases + j, &probe_commands[k], &cases[j]);

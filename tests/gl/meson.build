@@ -57,7 +57,7 @@ compile_probe_litgl = executable('compile-probe-litgl', 'compile_probe.c', compi
   dependencies: [litgl_dep, osmesa_dep])
 compile_probe_mesa = executable('compile-probe-mesa', 'compile_probe.c', compile_probe_calls,
   dependencies: [osmesa_dep])
-# The whole table (7400 cases, 3 runs: minutes; suite audit), and in the
+# The whole table (11100 cases, 3 runs: minutes; suite audit), and in the
 # gl suite the commands of issue 15's gaps: the direct-state-access and
 # compressed texture images, aliases of GL 1.x commands, packed
 # attributes, array draws, glActiveTexture.
@@ -69,10 +69,19 @@ test('compile-probe', python,
 test('compile-probe-gaps', python,
   args: compile_probe_args + ['--only', 'glTextureImage,glTextureSubImage,glMultiTex,glCompressed,glCopyTex,' +
     'glCopyMultiTex,glBindTextureEXT,glBlend,glColorP,glVertexAttribP,glDraw,glMultiDraw,glActiveTexture,' +
-    'glWindowPos,glPointParameter,glNamedProgramString,glColorPointer,glVertexPointer,glBegin'],
+    'glWindowPos,glPointParameter,glNamedProgramString,glColorPointer,glVertexPointer,glBegin',
+    '--kinds', 'list,begin'],
   suite: 'gl', timeout: 900)
-# Known difference (issue 15): a list's glEnable called between the
-# program's glBegin and glEnd is executed by Mesa 22.3.6, refused by litgl.
+# A list's glEnable called between the program's glBegin and glEnd:
+# refused by Mesa 22.3.6 as by litgl (issue 15; LITGL_BYPASS answered
+# glIsEnabled from litgl's state, which the bypassed GL_COMPILE had moved).
 test('dlist_nested_begin-enable', executable('test_dlist_nested_begin_enable', 'test_dlist_nested_begin.c',
   link_with: gl_harness, dependencies: gl_test_deps), args: ['glEnable in the list'], suite: 'gl',
-  should_fail: true, timeout: 300)
+  timeout: 300)
+# LITGL_BYPASS with the backend's own lists: GL_COMPILE changes nothing,
+# the queries answer the backend's state (issue 15).
+test('bypass_lists', executable('test_bypass_lists', 'test_bypass_lists.c', link_with: gl_harness,
+  dependencies: gl_test_deps), suite: 'gl', timeout: 300)
+# Compiled commands Mesa's lists hold in another form (src/dlist/list_forms.c).
+test('list_forms', executable('test_list_forms', 'test_list_forms.c', link_with: gl_harness,
+  dependencies: gl_test_deps), suite: 'gl', timeout: 300)

@@ -142,10 +142,11 @@ int main(int argc, char **argv)
     int bad = 0;
     bad += dc_compare("list's glBegin/glEnd inside the program's, lit", s_lit);
     bad += dc_compare("list's glBegin/glEnd inside the program's, unlit", s_unlit);
-    /* Known difference, run by name only (meson.build, should_fail): a
-     * list's glEnable played inside the program's glBegin is taken by
-     * Mesa 22.3.6 (its list executes it past the glBegin/glEnd check),
-     * refused with GL_INVALID_OPERATION by litgl. */
+    /* Run by name (meson.build): a list's glEnable played inside the
+     * program's glBegin is refused by Mesa 22.3.6 as by litgl (its list
+     * replay goes through the glBegin/glEnd dispatch).  Under LITGL_BYPASS
+     * glIsEnabled answered litgl's own state, which the bypassed
+     * GL_COMPILE had changed: GL_NORMALIZE on where Mesa has it off. */
     if (dc_only)
         bad += dc_compare("glEnable in the list", s_enable);
     return bad ? 1 : 0;
