@@ -709,10 +709,12 @@ def entry_point(api, cmd):
                    "        %s\n    }\n" % ret_nothing(cmd))
     elif cmd.compiled():
         # Bypassed, the backend's GL_COMPILE list takes the command and runs
-        # nothing: litgl's own state must not move either (issue 15).
-        out.append("    if (__builtin_expect(lgl_c->dl.backend_compile_only, 0)) {\n"
-                   "        if (lgl_c->gl.%s)\n            %slgl_c->gl.%s(%s);\n        %s\n    }\n"
-                   % (cmd.member, ret_prefix(cmd), cmd.member, cmd.arg_list(), ret_nothing(cmd)))
+        # nothing: litgl's own state must not move either (issue 15).  The
+        # array draws go to their handlers, which forward them and count.
+        if not api.alias_target_in(cmd, HAND_RECORDED):
+            out.append("    if (__builtin_expect(lgl_c->dl.backend_compile_only, 0)) {\n"
+                       "        if (lgl_c->gl.%s)\n            %slgl_c->gl.%s(%s);\n        %s\n    }\n"
+                       % (cmd.member, ret_prefix(cmd), cmd.member, cmd.arg_list(), ret_nothing(cmd)))
         out.append("    if (__builtin_expect(lgl_c->dl.compiling, 0)) {\n%s"
                    "        %s(%s);\n"
                    "        if (!lgl_c->dl.execute)\n            %s\n    }\n"
