@@ -3,6 +3,7 @@ subdir('api')
 
 litgl_sources = files(
   'api/arrays.c',
+  'api/vao.c',
   'api/draw_indexed.c',
   'api/attrib.c',
   'api/enable.c',

@@ -407,7 +407,16 @@ void lgl_h_glMultiDrawElements(GLenum mode, const GLsizei *count, GLenum type, c
     lgl_generic0_give_back(c);
 }
 
-void lgl_h_glArrayElement(GLint i) { lgl_vertex_array_element(lgl_cur(), i); }
+/* With generic attribute 0's array enabled, Mesa takes the position from
+ * it (draw_indexed.c): so does a vertex litgl buffers. */
+void lgl_h_glArrayElement(GLint i)
+{
+    lgl_context *c = lgl_cur();
+    bool swapped = c->generic0_seen && c->st.in_begin && c->imm.buffering && lgl_generic0_take(c);
+    lgl_vertex_array_element(c, i);
+    if (swapped)
+        lgl_generic0_give_back(c);
+}
 
 /* ---- EXT_compiled_vertex_array: the backend judges; litgl only needs to
  * know whether the arrays are locked ---- */

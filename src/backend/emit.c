@@ -174,6 +174,7 @@ void lgl_emit_lit(lgl_context *c, const lgl_emit_call *e)
     const lgl_gl_table *gl = &c->gl;
     const lgl_state *s = &c->st;
     bool separate = e->front_sec != NULL;
+    bool on_object0 = lgl_vao_emit_begin(c); /* litgl's client arrays need object 0 */
 
     /* Locked arrays may be cached by the backend: litgl's pointer changes
      * must not happen under the lock. */
@@ -215,6 +216,8 @@ void lgl_emit_lit(lgl_context *c, const lgl_emit_call *e)
         gl->BindBuffer(GL_ELEMENT_ARRAY_BUFFER, s->buffer_binding.element);
     if (s->array_lock.locked)
         gl->LockArraysEXT(s->array_lock.first, s->array_lock.count);
+    if (on_object0)
+        lgl_vao_emit_end(c);
 }
 
 void lgl_backend_return_arrays(lgl_context *c)

@@ -247,6 +247,7 @@ static void context_free(lgl_context *c)
     lgl_immediate_free(&c->imm);
     lgl_scratch_free(&c->scratch);
     lgl_refine_scratch_free(&c->refine);
+    lgl_vaos_free(c);
     free(c);
 }
 

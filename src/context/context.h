@@ -67,8 +67,17 @@ typedef struct lgl_context {
     bool adaptive, show_refinement;
     float tolerance, refine_budget;
     lgl_refine_scratch refine;
+    struct lgl_vaos *vaos; /* the array sets of the vertex array objects not bound (src/api/vao.c) */
     struct lgl_context *next;
 } lgl_context;
+
+/* The kept array sets of the vertex array objects, freed (src/api/vao.c). */
+void lgl_vaos_free(lgl_context *c);
+/* Around a lit draw's emission: with an object other than 0 bound, the
+ * draw goes to object 0 with the bound object's arrays (true), and
+ * object 0 gets its own back after (src/api/vao.c). */
+bool lgl_vao_emit_begin(lgl_context *c);
+void lgl_vao_emit_end(lgl_context *c);
 
 /* The current context of this thread; when the program never bound one
  * through an interposed MakeCurrent, a process default context backed by

@@ -85,3 +85,6 @@ test('bypass_lists', executable('test_bypass_lists', 'test_bypass_lists.c', link
 # Compiled commands Mesa's lists hold in another form (src/dlist/list_forms.c).
 test('list_forms', executable('test_list_forms', 'test_list_forms.c', link_with: gl_harness,
   dependencies: gl_test_deps), suite: 'gl', timeout: 300)
+# Vertex array objects and generic attribute 0 as the position (src/api/vao.c).
+test('vao', executable('test_vao', 'test_vao.c', link_with: gl_harness,
+  dependencies: gl_test_deps), suite: 'gl', timeout: 300)
