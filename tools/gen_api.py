@@ -127,6 +127,8 @@ NOT_COMPILED = {
     # Mesa runs them as the glDrawArrays/glDrawElements calls they stand
     # for, and those are compiled.
     "glMultiModeDrawArraysIBM", "glMultiModeDrawElementsIBM",
+    # handled by litgl (src/api/vao.c), run at once as in Mesa
+    "glBindVertexArray",
 }
 
 # Name prefixes of commands GL executes at once (object names, queries of
