@@ -3,6 +3,7 @@ subdir('api')
 
 litgl_sources = files(
   'api/arrays.c',
+  'api/vao.c',
   'api/draw_indexed.c',
   'api/attrib.c',
   'api/enable.c',
@@ -23,6 +24,7 @@ litgl_sources = files(
   'dlist/compsize.c',
   'dlist/dlist.c',
   'dlist/dlist_block.c',
+  'dlist/list_forms.c',
   'dlist/record_arrays.c',
   'dlist/record_generic.c',
   'state/arrays.c',
