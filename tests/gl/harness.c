@@ -1,4 +1,5 @@
 /* GL-level test harness (see harness.h). */
+#define GL_GLEXT_PROTOTYPES 1
 #include "harness.h"
 
 #include <GL/litgl.h>
@@ -500,4 +501,18 @@ double t_reference_triangles(const t_scene *scene, const t_mesh *m, bool mesa)
     free(win);
     t_feedback_free(&fb);
     return worst;
+}
+
+GLuint t_vertex_program(const char *vs_src)
+{
+    GLuint vs = glCreateShader(GL_VERTEX_SHADER);
+    glShaderSource(vs, 1, &vs_src, NULL);
+    glCompileShader(vs);
+    GLuint p = glCreateProgram();
+    glAttachShader(p, vs);
+    glLinkProgram(p);
+    GLint ok = 0;
+    glGetProgramiv(p, GL_LINK_STATUS, &ok);
+    T_CHECK(ok, "GLSL program links");
+    return p;
 }

@@ -104,6 +104,10 @@ long long t_lit_vertices(void);
  * modelview 5 units back) with lighting and GL_LIGHT0 on. */
 void t_lit_view(void);
 
+/* A GLSL program of one vertex shader (source vs); a failed link counts
+ * as a failure (T_CHECK). */
+GLuint t_vertex_program(const char *vs);
+
 /* d = (a, b, c, e). */
 void t_set4(float d[4], float a, float b, float c, float e);
 

@@ -225,20 +225,6 @@ static const char *vs_src =
     "                + gl_LightModel.ambient * 0.5 + gl_FrontMaterial.emission;\n"
     "}\n";
 
-static GLuint program(void)
-{
-    GLuint vs = glCreateShader(GL_VERTEX_SHADER);
-    glShaderSource(vs, 1, &vs_src, NULL);
-    glCompileShader(vs);
-    GLuint p = glCreateProgram();
-    glAttachShader(p, vs);
-    glLinkProgram(p);
-    GLint ok = 0;
-    glGetProgramiv(p, GL_LINK_STATUS, &ok);
-    T_CHECK(ok, "GLSL program links");
-    return p;
-}
-
 static void s_glsl(void *u)
 {
     long long *lit = u;
@@ -250,7 +236,7 @@ static void s_glsl(void *u)
     glColorMaterial(GL_FRONT, GL_DIFFUSE);
     glEnable(GL_COLOR_MATERIAL);
     glColor3f(0.8f, 0.6f, 0.4f);
-    GLuint p = program();
+    GLuint p = t_vertex_program(vs_src);
     glUseProgram(p);
     long long before = t_lit_vertices();
     draw_sphere();

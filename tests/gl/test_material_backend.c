@@ -47,20 +47,6 @@ static const char *vs_src = "#version 120\n"
                             "                + 0.25 * gl_BackMaterial.diffuse;\n"
                             "}\n";
 
-static GLuint glsl_program(void)
-{
-    GLuint vs = glCreateShader(GL_VERTEX_SHADER);
-    glShaderSource(vs, 1, &vs_src, NULL);
-    glCompileShader(vs);
-    GLuint p = glCreateProgram();
-    glAttachShader(p, vs);
-    glLinkProgram(p);
-    GLint ok = 0;
-    glGetProgramiv(p, GL_LINK_STATUS, &ok);
-    T_CHECK(ok, "GLSL program links");
-    return p;
-}
-
 static GLuint arb_program(GLenum target, const char *src)
 {
     GLuint p;
@@ -81,7 +67,7 @@ static const char *arb_fp = "!!ARBfp1.0\n"
 /* Materials set with no reader, then a GLSL program bound. */
 static void s_glsl_bound_after(void)
 {
-    GLuint p = glsl_program();
+    GLuint p = t_vertex_program(vs_src);
     draw_sphere();
     material(GL_FRONT_AND_BACK, 0.8f, 0.2f, 0.4f);
     draw_sphere();
@@ -95,7 +81,7 @@ static void s_glsl_bound_after(void)
 /* Bound, unbound, a new material while litgl lights, bound again. */
 static void s_glsl_rebound(void)
 {
-    GLuint p = glsl_program();
+    GLuint p = t_vertex_program(vs_src);
     glUseProgram(p);
     material(GL_FRONT, 0.3f, 0.3f, 0.9f);
     draw_sphere();
