@@ -71,7 +71,10 @@ test('compile-probe-gaps', python,
     'glCopyMultiTex,glBindTextureEXT,glBlend,glColorP,glVertexAttribP,glDraw,glMultiDraw,glActiveTexture,' +
     'glWindowPos,glPointParameter,glNamedProgramString,glColorPointer,glVertexPointer,glBegin',
     '--kinds', 'list,begin'],
-  suite: 'gl', timeout: 900)
+  # A subset of compile-probe: tools/dev test's first pass, which runs the
+  # audit suite, leaves it out (--no-suite audit-subset); the sanitizer
+  # pass, without the audit, runs it.
+  suite: ['gl', 'audit-subset'], timeout: 900)
 # A list's glEnable called between the program's glBegin and glEnd:
 # refused by Mesa 22.3.6 as by litgl (issue 15; LITGL_BYPASS answered
 # glIsEnabled from litgl's state, which the bypassed GL_COMPILE had moved).
