@@ -42,6 +42,14 @@ if get_option('b_sanitize').contains('undefined')
   add_project_arguments('-fsanitize=float-cast-overflow', language: ['c', 'cpp'])
   add_project_link_arguments('-fsanitize=float-cast-overflow', language: ['c', 'cpp'])
 endif
+# Sanitizer builds keep line tables only (-g1, after the buildtype's -g): a
+# report's stack needs no more, and full debug information made the
+# sanitized SIMD kernels and generated entry points compile about a third
+# slower (kernel_isa.c for AVX2 under ASan/UBSan 80 s -> 56 s, api_entry.c
+# 68 s -> 44 s, one at a time on this 2-core machine).
+if get_option('b_sanitize') != 'none'
+  add_project_arguments('-g1', language: ['c', 'cpp'])
+endif
 
 subdir('src/light')
 subdir('src/refine')
