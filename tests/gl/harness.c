@@ -516,3 +516,22 @@ GLuint t_vertex_program(const char *vs_src)
     T_CHECK(ok, "GLSL program links");
     return p;
 }
+
+void t_lit_ortho(bool color_material)
+{
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(-1, 1, -1, 1, -2, 2);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    const GLfloat pos[4] = {0.3f, 0.2f, 1, 0}, spec[4] = {1, 1, 1, 1}, diff[4] = {0.8f, 0.5f, 0.2f, 1};
+    glLightfv(GL_LIGHT0, GL_POSITION, pos);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, spec);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, diff);
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 10);
+    if (color_material)
+        glEnable(GL_COLOR_MATERIAL);
+    glClear(GL_COLOR_BUFFER_BIT);
+}

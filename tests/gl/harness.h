@@ -104,6 +104,11 @@ long long t_lit_vertices(void);
  * modelview 5 units back) with lighting and GL_LIGHT0 on. */
 void t_lit_view(void);
 
+/* An orthographic view of [-1, 1]^2 lit by one white directional light
+ * (GL_LIGHT0) on a specular, orange material, the colour buffer cleared;
+ * with color_material, ambient and diffuse from the current colour. */
+void t_lit_ortho(bool color_material);
+
 /* A GLSL program of one vertex shader (source vs); a failed link counts
  * as a failure (T_CHECK). */
 GLuint t_vertex_program(const char *vs);

@@ -13,25 +13,6 @@
 
 #include "dlist_compare.h"
 
-static void lit_view(bool color_material)
-{
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(-1, 1, -1, 1, -2, 2);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    glEnable(GL_LIGHTING);
-    glEnable(GL_LIGHT0);
-    const GLfloat pos[4] = {0.3f, 0.2f, 1, 0}, spec[4] = {1, 1, 1, 1}, diff[4] = {0.8f, 0.5f, 0.2f, 1};
-    glLightfv(GL_LIGHT0, GL_POSITION, pos);
-    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, spec);
-    glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, diff);
-    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 10);
-    if (color_material)
-        glEnable(GL_COLOR_MATERIAL); /* ambient and diffuse from the colour array */
-    glClear(GL_COLOR_BUFFER_BIT);
-}
-
 /* Two quads side by side, as two triangle strips of four vertices. */
 static const GLfloat verts[8][3] = {
     {-1, -1, 0}, {-0.1f, -1, 0}, {-1, 1, 0}, {-0.1f, 1, 0},
@@ -123,7 +104,7 @@ static void draw_all(dc_result *r, const char *what)
 
 static void s_half(dc_result *r)
 {
-    lit_view(false);
+    t_lit_ortho(false);
     glVertexPointer(3, GL_HALF_FLOAT, 0, verts_half);
     dc_error(r, "glVertexPointer(GL_HALF_FLOAT)");
     glNormalPointer(GL_HALF_FLOAT, 0, normals_half);
@@ -151,7 +132,7 @@ static void s_half(dc_result *r)
 static void s_packed(dc_result *r)
 {
     make_arrays();
-    lit_view(false);
+    t_lit_ortho(false);
     glMatrixMode(GL_MODELVIEW);
     glScalef(0.25f, 0.25f, 1);
     glVertexPointer(4, GL_INT_2_10_10_10_REV, 0, verts_packed);
@@ -175,7 +156,7 @@ static void s_packed(dc_result *r)
 static void s_packed_colors(dc_result *r)
 {
     make_arrays();
-    lit_view(false);
+    t_lit_ortho(false);
     glVertexPointer(3, GL_FLOAT, 0, verts);
     glNormalPointer(GL_HALF_FLOAT, 0, normals_half);
     glEnableClientState(GL_VERTEX_ARRAY);
@@ -215,7 +196,7 @@ static void s_packed_colors(dc_result *r)
 static void s_bgra(dc_result *r)
 {
     make_arrays();
-    lit_view(true);
+    t_lit_ortho(true);
     glVertexPointer(3, GL_FLOAT, 0, verts);
     glNormalPointer(GL_HALF_FLOAT, 0, normals_half);
     glColorPointer(GL_BGRA, GL_UNSIGNED_BYTE, 0, colors_bgra);

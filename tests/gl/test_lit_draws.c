@@ -14,23 +14,6 @@
 
 #define PROC(type, name) type name##_ = (type)(void *)OSMesaGetProcAddress(#name)
 
-static void lit_view(void)
-{
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(-1, 1, -1, 1, -2, 2);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    glEnable(GL_LIGHTING);
-    glEnable(GL_LIGHT0);
-    const GLfloat pos[4] = {0.3f, 0.2f, 1, 0}, spec[4] = {1, 1, 1, 1}, diff[4] = {0.8f, 0.5f, 0.2f, 1};
-    glLightfv(GL_LIGHT0, GL_POSITION, pos);
-    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, spec);
-    glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, diff);
-    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 10);
-    glClear(GL_COLOR_BUFFER_BIT);
-}
-
 /* Eight vertices: two quads side by side (a strip each), normals turned
  * so the lit colour varies across them; four unused vertices in front
  * for the base vertex. */
@@ -85,7 +68,7 @@ static void stats_begin(long long *lit, long long *fwd)
 static void s_restart(dc_result *r)
 {
     long long lit, fwd;
-    lit_view();
+    t_lit_ortho(false);
     arrays(true);
     static const GLushort idx[9] = {4, 5, 6, 7, 0xffff, 8, 9, 10, 11};
     static const GLuint idx_fixed[9] = {4, 5, 6, 7, 0xffffffffu, 8, 9, 10, 11};
@@ -111,7 +94,7 @@ static void s_base_vertex(dc_result *r)
     PROC(PFNGLDRAWRANGEELEMENTSBASEVERTEXPROC, glDrawRangeElementsBaseVertex);
     PROC(PFNGLMULTIDRAWELEMENTSBASEVERTEXPROC, glMultiDrawElementsBaseVertex);
     long long lit, fwd;
-    lit_view();
+    t_lit_ortho(false);
     arrays(true);
     static const GLubyte idx[4] = {0, 1, 2, 3};
     stats_begin(&lit, &fwd);
@@ -135,7 +118,7 @@ static void s_base_vertex(dc_result *r)
 static void s_generic_zero(dc_result *r)
 {
     long long lit, fwd;
-    lit_view();
+    t_lit_ortho(false);
     arrays(false);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, verts);
     glEnableVertexAttribArray(0);
