@@ -38,6 +38,7 @@ test('conformance-quick', python,
   depends: [litgl_conform, litgl_oracle],
   suite: 'conformance',
   timeout: 600,
+  priority: 85,
 )
 
 # The run can fail: with a threshold no float path meets, the quick sweep

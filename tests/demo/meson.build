@@ -17,5 +17,5 @@ foreach scenario : ['help', 'linkage', 'default-teapots', 'default-sphere', 'def
                     'modes', 'script', 'keys-sphere', 'keys-teapots', 'live', 'parity']
   test('demo-' + scenario, python,
     args: [check_demo, scenario, litgl_demo, litgl_render, demo_image_stats],
-    suite: 'demo', timeout: 600)
+    suite: 'demo', timeout: 600, priority: scenario == 'parity' ? 55 : 0)
 endforeach

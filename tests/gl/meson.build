@@ -9,7 +9,7 @@ foreach t : ['parity', 'state', 'departures', 'dlist', 'attrib', 'pixels', 'sour
   exe = executable('test_' + t, 'test_' + t + '.c',
     link_with: gl_harness,
     dependencies: gl_test_deps)
-  test(t, exe, suite: 'gl', timeout: 300)
+  test(t, exe, suite: 'gl', timeout: 300, priority: {'setters': 60, 'parity': 50}.get(t, 0))
   if t == 'sources'
     test_sources_exe = exe
   endif
@@ -65,7 +65,7 @@ compile_probe_args = [files('compare_compile_probe.py'), '--mesa', compile_probe
   '--litgl', compile_probe_litgl, '--known', files('compile_probe_known.txt')]
 test('compile-probe', python,
   args: compile_probe_args + ['--save', meson.current_build_dir() / 'compile-probe'],
-  suite: 'audit', timeout: 3600)
+  suite: 'audit', timeout: 3600, priority: 90)
 test('compile-probe-gaps', python,
   args: compile_probe_args + ['--only', 'glTextureImage,glTextureSubImage,glMultiTex,glCompressed,glCopyTex,' +
     'glCopyMultiTex,glBindTextureEXT,glBlend,glColorP,glVertexAttribP,glDraw,glMultiDraw,glActiveTexture,' +
@@ -74,7 +74,7 @@ test('compile-probe-gaps', python,
   # A subset of compile-probe: tools/dev test's first pass, which runs the
   # audit suite, leaves it out (--no-suite audit-subset); the sanitizer
   # pass, without the audit, runs it.
-  suite: ['gl', 'audit-subset'], timeout: 900)
+  suite: ['gl', 'audit-subset'], timeout: 900, priority: 80)
 # A list's glEnable called between the program's glBegin and glEnd:
 # refused by Mesa 22.3.6 as by litgl (issue 15; LITGL_BYPASS answered
 # glIsEnabled from litgl's state, which the bypassed GL_COMPILE had moved).

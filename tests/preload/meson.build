@@ -109,6 +109,9 @@ foreach name, timeout : preload_tests
     suite: 'preload',
     timeout: timeout,
     is_parallel: name != 'threads-tsan',
+    # Alone and first (see tests/meson.build): meson waits for every running
+    # test before a non-parallel one, leaving a core idle.
+    priority: name == 'threads-tsan' ? 100 : 0,
   )
 endforeach
 
