@@ -1,6 +1,27 @@
 # tools: tools_common (geometry, materials, images, scenes; shared with the
 # tests) and the headless renderer litgl-render.
 
+# The image module, liblitgl-image.so: images read, written and compared
+# through OpenImageIO, loaded by common/image.c on first use so that a
+# process that touches no image does not link OIIO's few hundred
+# libraries (common/image_module.h).  Installed beside the capture module.
+litgl_image_module = shared_module('litgl-image', files('common/image_oiio.cpp'),
+  dependencies: [oiio_dep],
+  gnu_symbol_visibility: 'hidden',
+  install: true,
+  install_dir: get_option('libdir') / 'litgl',
+)
+# Where an installed tool finds it: relative to bindir (litgl-render, ...)
+# and to <libexecdir>/litgl (litgl-compare-frames), or absolute.
+tc_image_installed = [litgl_bin_to['libdir'] / 'litgl' / 'liblitgl-image.so']
+if not get_option('libexecdir').startswith('/') and not get_option('libdir').startswith('/')
+  tc_up_from_libexec = '../'
+  foreach _ : get_option('libexecdir').split('/')
+    tc_up_from_libexec += '../'
+  endforeach
+  tc_image_installed += [tc_up_from_libexec + get_option('libdir') / 'litgl' / 'liblitgl-image.so']
+endif
+
 tools_common = static_library('tools_common',
   files(
     'common/util.c',
@@ -10,11 +31,13 @@ tools_common = static_library('tools_common',
     'common/teapot.c',
     'common/materials.c',
     'common/scene.c',
-    'common/image.cpp',
+    'common/image.c',
   ),
   # The reference data is read in place, never copied into the build.
-  c_args: ['-DTC_DEFAULT_DATA_DIR="@0@"'.format(shared_data)],
-  dependencies: [oiio_dep, m_dep],
+  c_args: ['-DTC_DEFAULT_DATA_DIR="@0@"'.format(shared_data),
+           '-DTC_IMAGE_MODULE_INSTALLED="@0@"'.format(':'.join(tc_image_installed)),
+           '-DTC_IMAGE_MODULE_BUILT="@0@"'.format(litgl_image_module.full_path())],
+  dependencies: [dependency('dl'), dependency('threads'), m_dep],
 )
 
 # Include as "common/teapot.h" etc.  scene.c's GL calls are resolved by
@@ -23,7 +46,7 @@ tools_common = static_library('tools_common',
 tools_common_dep = declare_dependency(
   link_with: tools_common,
   include_directories: include_directories('.'),
-  dependencies: [oiio_dep, m_dep],
+  dependencies: [dependency('dl'), dependency('threads'), m_dep],
 )
 
 # Geometry self-check: teapot normals outward and finite, bunny and sphere
@@ -107,7 +130,7 @@ litgl_run_build = configure_file(input: 'litgl-run', output: 'litgl-run', copy: 
 
 # litgl-compare (a Python script: it drives apitrace, glretrace, litgl-run
 # and gnuplot) and its image half litgl-compare-frames (OpenImageIO through
-# common/image.cpp), installed in litgl's own libexec folder.
+# the image module), installed in litgl's own libexec folder.
 litgl_compare_frames = executable('litgl-compare-frames', files('compare/frames.c'),
   dependencies: [tools_common_dep],
   install: true, install_dir: get_option('libexecdir') / 'litgl')

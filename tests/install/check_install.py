@@ -62,6 +62,18 @@ class Stage:
 # ---------------------------------------------------------------------------
 
 
+def loaded_module(prefix, module):
+    """True when the dynamic loader's LD_DEBUG=files log (prefix.PID)
+    shows module being opened."""
+    want = os.path.realpath(module)
+    for log in glob.glob(prefix + ".*"):
+        for line in open(log, errors="replace"):
+            f = line.split("file=", 1)
+            if len(f) == 2 and os.path.realpath(f[1].split(" ", 1)[0]) == want:
+                return True
+    return False
+
+
 def t_staged(a):
     s = Stage(a, "staged")
     lib = os.path.join(s.libdir, "liblitgl.so.0")
@@ -104,10 +116,22 @@ def t_staged(a):
     check(os.path.realpath(out.strip()).startswith(os.path.realpath(a.build_root) + "/"),
           f"the build's litgl-run finds the build's library ({out.strip()})")
 
+    image_module = os.path.join(s.libdir, "litgl", "liblitgl-image.so")
+    check(os.path.isfile(image_module), "the image module in <libdir>/litgl/")
     png = os.path.join(s.dir, "sphere.png")
+    loaded = os.path.join(s.dir, "ld-debug")
     run([s.tool("litgl-render"), "--scene", "sphere", "--size", "64x64", "--out", png],
-        what="installed litgl-render")
+        env={"LD_DEBUG": "files", "LD_DEBUG_OUTPUT": loaded + "-render"}, what="installed litgl-render")
     check(os.path.getsize(png) > 0, "the installed litgl-render renders the sphere (no data needed)")
+    check(loaded_module(loaded + "-render", image_module),
+          "the installed litgl-render wrote its PNG through the staged image module")
+    frames_tool = frames[0] if frames else "litgl-compare-frames"
+    env = {k: v for k, v in os.environ.items() if k not in ("LD_LIBRARY_PATH", "LITGL_IMAGE_MODULE")}
+    p = subprocess.run([frames_tool], input=f"{png}\t{png}\t-\n", capture_output=True, text=True,
+                       env=dict(env, LD_DEBUG="files", LD_DEBUG_OUTPUT=loaded + "-frames"), timeout=60)
+    check(p.returncode == 0, f"installed litgl-compare-frames compares a PNG with itself: {p.stderr.strip()}")
+    check(loaded_module(loaded + "-frames", image_module),
+          "the installed litgl-compare-frames reads PNGs through the staged image module")
     rc, _, err = run_rc([s.tool("litgl-render"), "--scene", "teapots", "--out", png],
                         env={"LITGL_DATA": os.path.join(s.dir, "no-data")})
     check(rc != 0 and "--data DIR" in err,

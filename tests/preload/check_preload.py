@@ -101,7 +101,7 @@ def run_rc(cmd, env=None, timeout=120, what=None):
     # find its libraries the way it would outside the build.
     for k in ("LD_PRELOAD", "LD_LIBRARY_PATH", "LITGL_STATS", "LITGL_BYPASS", "LITGL_CAPTURE",
               "LITGL_CAPTURE_FRAMES", "LITGL_PRECISION", "LITGL_DEBUG", "LITGL_OVERLAP",
-              "LITGL_SPECULAR"):
+              "LITGL_SPECULAR", "LITGL_IMAGE_MODULE"):
         full_env.pop(k, None)
     full_env.update(env or {})
     full_env = with_sanitizer_preload(cmd, full_env)

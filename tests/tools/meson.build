@@ -8,3 +8,9 @@ if is_variable('litgl_render')
     suite: 'tools', timeout: 300)
   test('render-specular', python, args: [files('check_specular.py'), litgl_render], suite: 'tools', timeout: 300)
 endif
+# The image module, loaded on first use (tools/common/image.c).
+if is_variable('litgl_render')
+  test('image-module', python,
+    args: [files('check_image_module.py'), litgl_render, litgl_image_module, litgl_conform],
+    suite: 'tools', timeout: 120)
+endif

@@ -1,5 +1,5 @@
 /* litgl-compare-frames: litgl-compare's image half (OpenImageIO, through
- * tools/common/image.cpp).
+ * tools/common/image.h, the image module).
  *
  * Reads one pair a line on stdin, "MESA<TAB>LITGL<TAB>DIFF" (DIFF "-" for
  * no difference image), and answers each on stdout as soon as it is

@@ -1,8 +1,10 @@
-// image.cpp: tools/common/image.h over OpenImageIO's ImageBuf and
-// ImageBufAlgo.  All pixel work (flips, channel selection, comparison,
-// differences, encoding) is OIIO's; this file only adapts types and turns
-// errors and exceptions into tc_err messages.
-#include "image.h"
+// image_oiio.cpp: the image module, liblitgl-image.so: tools/common/image.h
+// over OpenImageIO's ImageBuf and ImageBufAlgo.  All pixel work (flips,
+// channel selection, comparison, differences, encoding) is OIIO's; this
+// file only adapts types and turns errors and exceptions into tc_err
+// messages.  image.c loads it the first time a tool reads, writes or
+// compares an image, and reaches it through the one table it exports.
+#include "image_module.h"
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
@@ -123,10 +125,8 @@ OIIO::ImageBufAlgo::CompareResults compare_above(const ImageBuf &a,
     return r;
 }
 
-} // namespace
-
-extern "C" int tc_image_write(const char *path, const tc_image *img,
-                              int write_channels, tc_err *err)
+int oiio_write(const char *path, const tc_image *img,
+               int write_channels, tc_err *err)
 {
     return guarded(err, [&] {
         check_image(img, path ? path : "image");
@@ -135,7 +135,7 @@ extern "C" int tc_image_write(const char *path, const tc_image *img,
     });
 }
 
-extern "C" int tc_image_read_rgba8(const char *path, tc_image *out, tc_err *err)
+int oiio_read_rgba8(const char *path, tc_image *out, tc_err *err)
 {
     if (out)
         std::memset(out, 0, sizeof *out);
@@ -176,16 +176,8 @@ extern "C" int tc_image_read_rgba8(const char *path, tc_image *out, tc_err *err)
     });
 }
 
-extern "C" void tc_image_free(tc_image *img)
-{
-    if (!img)
-        return;
-    std::free(img->pixels);
-    std::memset(img, 0, sizeof *img);
-}
-
-extern "C" int tc_image_compare(const tc_image *a, const tc_image *b,
-                                int channels, tc_image_stats *out, tc_err *err)
+int oiio_compare(const tc_image *a, const tc_image *b,
+                 int channels, tc_image_stats *out, tc_err *err)
 {
     return guarded(err, [&] {
         check_image(a, "first image");
@@ -213,9 +205,9 @@ extern "C" int tc_image_compare(const tc_image *a, const tc_image *b,
     });
 }
 
-extern "C" int tc_image_write_diff(const char *path, const tc_image *a,
-                                   const tc_image *b, int channels, float gain,
-                                   tc_err *err)
+int oiio_write_diff(const char *path, const tc_image *a,
+                    const tc_image *b, int channels, float gain,
+                    tc_err *err)
 {
     return guarded(err, [&] {
         check_image(a, "first image");
@@ -233,3 +225,10 @@ extern "C" int tc_image_write_diff(const char *path, const tc_image *a,
         write_buf(amplified, path);
     });
 }
+
+} // namespace
+
+// The module's one exported symbol (the rest is hidden).
+extern "C" __attribute__((visibility("default"))) const tc_image_ops TC_IMAGE_OPS = {
+    TC_IMAGE_OPS_VERSION, oiio_write, oiio_read_rgba8, oiio_compare, oiio_write_diff,
+};
