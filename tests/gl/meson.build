@@ -5,11 +5,24 @@ gl_harness = static_library('gl_harness', 'harness.c',
 
 gl_test_deps = [litgl_dep, light_dep, lit_state_dep.partial_dependency(includes: true), osmesa_dep, m_dep]
 
+# The feedback tests whose time went to Mesa's LLVM draw path (setters,
+# parity, sources, sources-overlap, blindspots, departures) take Mesa's
+# GL_FEEDBACK colours from the draw module's interpreter (DRAW_USE_LLVM=0,
+# one of the brief's Mesa references): the LLVM path compiles a vertex
+# shader in every new context, some 90% of their CPU time (setters 30.3 ->
+# 1.1 CPU-s, parity 14.7 -> 1.5), and every case's figures are the same
+# either way.  Their GL 1.x calls need nothing of the GL 4.5 context the
+# LLVM path gives (without it Mesa offers GL 3.0); the other tests here,
+# which draw with primitive restart, base vertex and newer commands, keep it.
+gl_interpreted_feedback = ['DRAW_USE_LLVM=0']
+gl_feedback_tests = ['setters', 'parity', 'sources', 'blindspots', 'departures']
+
 foreach t : ['parity', 'state', 'departures', 'dlist', 'attrib', 'pixels', 'sources', 'immediate', 'raster', 'eval', 'client_attrib', 'twoside', 'buffer_writes', 'dlist_pbo', 'leniency', 'dlist_commands', 'dlist_draws', 'setters', 'dlist_blocks', 'lit_draws', 'dlist_nested_begin', 'material_backend', 'lent_immediate']
   exe = executable('test_' + t, 'test_' + t + '.c',
     link_with: gl_harness,
     dependencies: gl_test_deps)
-  test(t, exe, suite: 'gl', timeout: 300, priority: {'setters': 60, 'parity': 50}.get(t, 0))
+  test(t, exe, suite: 'gl', timeout: 300, priority: {'setters': 60, 'parity': 50}.get(t, 0),
+    env: gl_feedback_tests.contains(t) ? gl_interpreted_feedback : [])
   if t == 'sources'
     test_sources_exe = exe
   endif
@@ -18,7 +31,7 @@ endforeach
 # Every vertex-source scenario again with every lit draw of independent
 # primitives from 64 vertices on drawn in pieces, lit on a second thread
 # (src/vertex/overlap.c).
-test('sources-overlap', test_sources_exe, suite: 'gl', timeout: 300, env: ['LITGL_OVERLAP=64'])
+test('sources-overlap', test_sources_exe, suite: 'gl', timeout: 300, env: ['LITGL_OVERLAP=64'] + gl_interpreted_feedback)
 
 # The environment variables, each in a process of its own.
 test_env = executable('test_env', 'test_env.c', link_with: gl_harness, dependencies: gl_test_deps)
@@ -31,7 +44,7 @@ test('env-bypass', test_env, args: ['float', 'bypass'], suite: 'gl', env: ['LITG
 # Hostile input (issue 13): sparse index ranges, lists, conversions, evaluators.
 foreach t : ['sparse', 'hostile', 'imm_pieces', 'blindspots', 'frustum', 'array_types', 'buffer_leak']
   test(t, executable('test_' + t, 'test_' + t + '.c', link_with: gl_harness, dependencies: gl_test_deps),
-    suite: 'gl', timeout: 300)
+    suite: 'gl', timeout: 300, env: gl_feedback_tests.contains(t) ? gl_interpreted_feedback : [])
 endforeach
 # Adaptive shading (src/refine): crack-freeness from every source and
 # primitive, attributes, budget, step-aside cases, GL_EQUAL multipass.
