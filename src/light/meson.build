@@ -14,11 +14,16 @@ kernel_isa_flags = {
   'AVX2': ['-mavx2'],
   'AVX512': ['-mavx512f'],
 }
+# Under the sanitizers the kernels are compiled at -O1 (AddressSanitizer's
+# own recommendation): the instrumented kernels of one set took 91 CPU-s
+# at -O2 and 50 at -O1 (7 without sanitizers), the largest part of the
+# sanitizer build.  The arithmetic is the same: no value-changing option.
+kernel_sanitized_args = get_option('b_sanitize') == 'none' ? [] : ['-O1']
 kernel_isa_libs = []
 foreach isa, flags : kernel_isa_flags
   kernel_isa_libs += static_library('litgl_light_' + isa.to_lower(),
     files('kernel_isa.c'),
-    c_args: light_c_args + flags + ['-DLGL_ISA=LGL_ISA_' + isa, '-ffp-contract=off'],
+    c_args: light_c_args + flags + ['-DLGL_ISA=LGL_ISA_' + isa, '-ffp-contract=off'] + kernel_sanitized_args,
     pic: true)
 endforeach
 
