@@ -94,6 +94,9 @@ if is_variable('litgl_dep')
   # The small-draw scene alone, for callgrind (bench/small_probe.c).
   executable('bench-small', files('bench/small_probe.c', 'bench/smalldraw.c'),
     dependencies: [litgl_dep, light_dep, osmesa_dep, m_dep])
+  # One scene, vertex or adaptive shading, for callgrind (bench/refine_probe.c).
+  executable('bench-refine', files('bench/refine_probe.c'),
+    dependencies: [litgl_dep, tools_common_dep, osmesa_dep, m_dep])
   # Mesa alone: per-object draws against one batched draw (bench/batch_probe.c).
   executable('bench-batch', files('bench/batch_probe.c'), dependencies: [osmesa_dep, m_dep])
   test('bench-smoke', find_program('bench/smoke.sh'),

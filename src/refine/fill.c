@@ -75,6 +75,8 @@ static bool sample_levels(lgl_refine_work *w, const lgl_plan *plan, const lgl_re
         st->nverts = 0;
         for (size_t t = t0; t < ntris && t < t0 + CHUNK; t++) {
             w->level[t] = 1;
+            if (!w->visible[t]) /* no sides found (visible.c) */
+                continue;
             double px = largest_side(w, t);
             if (!distinct(tris + 3 * t) || !(px >= 2 * p->min_pixels) || refine_small(p, px))
                 continue; /* small ones: their pixel centres instead (samples.c) */
@@ -107,9 +109,9 @@ static bool sample_levels(lgl_refine_work *w, const lgl_plan *plan, const lgl_re
         }
     }
     for (size_t t = 0; t < ntris; t++) {
-        size_t e = finest_side(w, t);
+        size_t e = w->visible[t] ? finest_side(w, t) : 0; /* no pixel: left whole */
         w->split[t] = e > 0;
-        if (!distinct(tris + 3 * t))
+        if (!distinct(tris + 3 * t) || !w->visible[t])
             continue;
         int n = w->level[t];
         if (e > 0 && (size_t)n < e + 1)

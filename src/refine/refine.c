@@ -90,6 +90,7 @@ void lgl_refine_work_free(lgl_refine_work *w)
     free(w->win);
     free(w->level);
     free(w->split);
+    free(w->visible);
     free(w->soa);
     free(w->cand);
     free(w->inner);
@@ -339,6 +340,8 @@ static bool find_edges(lgl_refine_work *w, const lgl_refine_mesh *m, const unsig
         return false;
     bool ok = true;
     for (size_t t = 0; t < ntris && ok; t++) {
+        if (!w->visible[t]) /* no pixel: its sides are no one's business but a visible neighbour's */
+            continue;
         int facing = refine_facing(w, tris + 3 * t);
         for (int k = 0; k < 3 && ok; k++) {
             unsigned from = tris[3 * t + k], to = tris[3 * t + (k + 1) % 3];
@@ -503,7 +506,7 @@ size_t lgl_refine(lgl_refine_work **wp, const lgl_plan *plan, const lgl_refine_p
         return (size_t)-1;
     lgl_refine_work *w = *wp;
     window_coords(w, p, m);
-    if (!find_edges(w, m, tris, ntris))
+    if (!refine_mark_visible(w, p, tris, ntris) || !find_edges(w, m, tris, ntris))
         return (size_t)-1;
     /* every triangle with a split edge needs at least its centre point:
      * the edges may use only what that leaves */

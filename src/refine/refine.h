@@ -62,6 +62,10 @@ typedef struct lgl_refine_params {
      * screen only as their colour at the pixel centres they cover: those
      * points are tested too, and added where off (src/refine/samples.c). */
     double sample_pixels;
+    /* The backend makes fragments at the pixel centres a triangle covers
+     * only (no multisampling, no polygon smoothing): a triangle that covers
+     * none is then not refined (src/refine/visible.c). */
+    bool centres_only;
 } lgl_refine_params;
 
 /* Reusable memory of lgl_refine (edges, samples, staging). */

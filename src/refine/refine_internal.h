@@ -65,6 +65,8 @@ struct lgl_refine_work {
     size_t level_cap;
     bool *split; /* per triangle: a side has points (fill.c) */
     size_t split_cap;
+    bool *visible; /* per triangle: can reach a pixel (visible.c) */
+    size_t visible_cap;
     refine_sample *cand; /* pixel-centre candidates (samples.c) */
     size_t cand_cap;
     refine_inner *inner; /* kept interior pixel-centre points, by triangle */
@@ -121,6 +123,10 @@ bool refine_sample_interiors(lgl_refine_work *w, const lgl_plan *plan, const lgl
  * inserted in the piece holding them; its edges' points on its boundary. */
 bool refine_fan_fill(lgl_refine_work *w, const lgl_refine_params *p, lgl_refine_mesh *m, const unsigned *corner,
                      size_t t);
+
+/* Which triangles can make a fragment (visible.c): w->visible[t], from
+ * w->win; all of them unless p->centres_only.  False when out of memory. */
+bool refine_mark_visible(lgl_refine_work *w, const lgl_refine_params *p, const unsigned *tris, size_t ntris);
 
 /* The outline (outline.c): a triangle's facing in the window (+1
  * counter-clockwise, -1, 0 degenerate or not measurable), from w->win;

@@ -396,7 +396,7 @@ static bool suspects(lgl_refine_work *w, const lgl_plan *plan, const lgl_refine_
     for (size_t i = 0; i < n; i++) {
         size_t t = t0 + i;
         out[i] = false;
-        if (!small_triangle(w, p, tris + 3 * t, t) || !holds_a_centre(w, tris + 3 * t)) {
+        if (!w->visible[t] || !small_triangle(w, p, tris + 3 * t, t) || !holds_a_centre(w, tris + 3 * t)) {
             skip[i] = true;
             continue;
         }

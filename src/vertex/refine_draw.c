@@ -245,6 +245,18 @@ static bool draw_triangles(lgl_context *c, const lgl_emit_call *e, size_t first,
     return true;
 }
 
+/* Whether the backend makes a fragment only where a triangle covers a
+ * pixel centre: not with multisampling or polygon smoothing on. */
+static bool fragments_at_centres(lgl_context *c)
+{
+    const lgl_gl_table *gl = &c->gl;
+    GLint buffers = 0;
+    if (gl->IsEnabled(GL_POLYGON_SMOOTH))
+        return false;
+    gl->GetIntegerv(GL_SAMPLE_BUFFERS, &buffers);
+    return buffers == 0 || !gl->IsEnabled(GL_MULTISAMPLE);
+}
+
 static void refine_params(lgl_context *c, const lgl_emit_call *e, lgl_refine_params *p)
 {
     const lgl_state *s = &c->st;
@@ -256,6 +268,7 @@ static void refine_params(lgl_context *c, const lgl_emit_call *e, lgl_refine_par
     p->tolerance = c->tolerance;
     p->min_pixels = LGL_REFINE_MIN_PIXELS;
     p->sample_pixels = LGL_REFINE_SAMPLE_PIXELS;
+    p->centres_only = fragments_at_centres(c);
     double budget = (double)c->refine_budget * (double)e->count;
     p->max_new = budget < (double)(UINT32_MAX / 4) ? (size_t)budget : UINT32_MAX / 4;
 }
