@@ -291,7 +291,8 @@ bool refine_fill(lgl_refine_work *w, const lgl_plan *plan, const lgl_refine_para
         int n = distinct(c) ? capped(w, t, limit) : 1;
         bool ok = n == 0    ? refine_fan_fill(w, p, m, c, t) && refine_push_triangle(&m->parents, c[0], c[1], c[2])
                   : n >= 3 ? fill_triangle(w, m, c, t, n) && refine_push_triangle(&m->parents, c[0], c[1], c[2])
-                           : refine_push_triangle(&m->kept, c[0], c[1], c[2]);
+                  : w->visible[t] ? refine_push_triangle(&m->kept, c[0], c[1], c[2])
+                                  : true; /* it makes no fragment (visible.c): the backend need not see it */
         if (!ok)
             return false;
     }

@@ -48,7 +48,8 @@ typedef struct lgl_refine_mesh {
     size_t nverts, cap;
     /* The output, 3 vertex indices per triangle: the triangles left as they
      * were, the refined ones' pieces, and the refined ones themselves
-     * (their parents: what the original draw had there). */
+     * (their parents: what the original draw had there).  With
+     * centres_only, a triangle that covers no pixel centre is in none. */
     lgl_refine_tris kept, pieces, parents;
 } lgl_refine_mesh;
 

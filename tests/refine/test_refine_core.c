@@ -257,6 +257,114 @@ static void test_pixel_centres(void)
     lgl_refine_work_free(w);
 }
 
+/* Whether pixel centre (px, py) lies in the closed triangle X, Y, or
+ * within `slack` pixels of it. */
+static bool holds_centre(const double *X, const double *Y, double px, double py, double slack)
+{
+    double d = (X[1] - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[1] - Y[0]);
+    if (d == 0)
+        return false;
+    for (int k = 0; k < 3; k++) {
+        int a = k, b = (k + 1) % 3;
+        double len = hypot(X[b] - X[a], Y[b] - Y[a]);
+        double side = ((X[b] - X[a]) * (py - Y[a]) - (Y[b] - Y[a]) * (px - X[a])) * (d > 0 ? 1 : -1);
+        if (side < -slack * len)
+            return false;
+    }
+    return true;
+}
+
+/* With centres_only, the triangles refinement leaves out of every list
+ * (src/refine/visible.c) must be ones no pixel centre is in: sub-pixel
+ * triangles at random, under a highlight so that the others are refined,
+ * each checked against every pixel centre near it.  Without it, none is
+ * left out. */
+static void test_unseen_triangles(void)
+{
+    lgl_env env;
+    lgl_env_defaults(&env);
+    env.light[0].enabled = true;
+    env.material[0].specular[0] = env.material[0].specular[1] = env.material[0].specular[2] = 1;
+    env.material[0].shininess = 60;
+    lgl_plan plan;
+    lgl_plan_compile(&plan, &env, LGL_PRECISION_FLOAT);
+    enum { NTRI = 600 };
+    static double X[3 * NTRI], Y[3 * NTRI];
+    unsigned seed = 12345;
+    for (int t = 0; t < NTRI; t++) {
+        double cx = 480, cy = 480, size = 0.2 + 1.8 * (t % 7) / 6.0;
+        for (int k = 0; k < 3; k++) {
+            seed = seed * 1103515245u + 12345u;
+            double u = (seed >> 8 & 0xffff) / 65536.0;
+            seed = seed * 1103515245u + 12345u;
+            double v = (seed >> 8 & 0xffff) / 65536.0;
+            if (k == 0)
+                cx += 40 * u, cy += 40 * v;
+            X[3 * t + k] = cx + size * (u - 0.5), Y[3 * t + k] = cy + size * (v - 0.5);
+        }
+    }
+    /* a centre exactly on a side, and one exactly at a corner */
+    double fixed[2][6] = {{600.2, 600.8, 600.5, 600.5, 600.5, 600.9}, {610.5, 610.9, 610.7, 610.5, 610.6, 610.95}};
+    for (int f = 0; f < 2; f++)
+        for (int k = 0; k < 3; k++)
+            X[3 * f + k] = fixed[f][k], Y[3 * f + k] = fixed[f][3 + k];
+    for (int centres_only = 0; centres_only < 2; centres_only++) {
+        lgl_refine_params p = {.tolerance = 2, .max_new = 100000, .viewport = {0, 0, 1000, 1000},
+                               .min_pixels = 0.5, .sample_pixels = 4, .centres_only = centres_only};
+        for (int i = 0; i < 16; i++)
+            p.mvp[i] = i % 5 == 0;
+        lgl_refine_mesh m;
+        memset(&m, 0, sizeof m);
+        static const int width[3] = {4, 3, 4};
+        m.nchannels = 3;
+        memcpy(m.width, width, sizeof width);
+        lgl_refine_reserve(&m, 3 * NTRI);
+        static unsigned tris[3 * NTRI];
+        for (size_t i = 0; i < 3 * NTRI; i++) {
+            float pos[4] = {(float)(X[i] / 500 - 1), (float)(Y[i] / 500 - 1), 0, 1}, col[4] = {1, 1, 1, 1};
+            float nrm[3] = {(float)((X[i] - 500) / 60), (float)((Y[i] - 500) / 60), 1};
+            memcpy(m.data[0] + 4 * i, pos, sizeof pos);
+            memcpy(m.data[1] + 3 * i, nrm, sizeof nrm);
+            memcpy(m.data[2] + 4 * i, col, sizeof col);
+            per_pixel(&plan, pos, nrm, m.lit[0] + 4 * i);
+            tris[i] = (unsigned)i;
+        }
+        m.nverts = 3 * NTRI;
+        m.has_lit[0] = true;
+        lgl_refine_work *w = NULL;
+        size_t added = lgl_refine(&w, &plan, &p, &m, tris, NTRI);
+        CHECK(added != (size_t)-1 && added > 0, "unseen triangles: added %zu", added);
+        static bool listed[NTRI];
+        memset(listed, 0, sizeof listed);
+        const lgl_refine_tris *lists[2] = {&m.kept, &m.parents};
+        for (int l = 0; l < 2; l++)
+            for (size_t i = 0; i < lists[l]->n; i++)
+                listed[lists[l]->v[3 * i] / 3] = true; /* each triangle has its own three vertices */
+        int left_out = 0, wrong = 0;
+        for (int t = 0; t < NTRI; t++) {
+            if (listed[t])
+                continue;
+            left_out++;
+            const double *tx = X + 3 * t, *ty = Y + 3 * t;
+            for (int y = (int)fmin(fmin(ty[0], ty[1]), ty[2]) - 1; y <= (int)fmax(fmax(ty[0], ty[1]), ty[2]) + 1; y++)
+                for (int x = (int)fmin(fmin(tx[0], tx[1]), tx[2]) - 1; x <= (int)fmax(fmax(tx[0], tx[1]), tx[2]) + 1;
+                     x++)
+                    if (holds_centre(tx, ty, x + 0.5, y + 0.5, 1e-3)) {
+                        if (wrong++ < 5)
+                            fprintf(stderr, "  triangle %d left out holds pixel centre (%d.5, %d.5)\n", t, x, y);
+                    }
+        }
+        CHECK(wrong == 0, "unseen triangles: %d pixel centres in triangles left out", wrong);
+        CHECK(centres_only ? left_out > NTRI / 10 : left_out == 0, "unseen triangles: %d of %d left out (centres_only %d)",
+              left_out, NTRI, centres_only);
+        CHECK(listed[0] && listed[1], "unseen triangles: a centre on a side or at a corner is seen (%d %d)", listed[0], listed[1]);
+        printf("unseen triangles (centres_only %d): %d of %d left out, %zu vertices added\n", centres_only, left_out,
+               NTRI, added);
+        lgl_refine_mesh_free(&m);
+        lgl_refine_work_free(w);
+    }
+}
+
 int main(void)
 {
     test_triangulate();
@@ -266,6 +374,7 @@ int main(void)
     test_shared_edge(2, 0, "budget 0", false);
     test_shared_edge(2, 100000, "linear lighting", false);
     test_pixel_centres();
+    test_unseen_triangles();
     if (failures)
         fprintf(stderr, "%d failure(s)\n", failures);
     return failures != 0;
