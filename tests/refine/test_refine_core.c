@@ -303,9 +303,12 @@ static void test_unseen_triangles(void)
             X[3 * t + k] = cx + size * (u - 0.5), Y[3 * t + k] = cy + size * (v - 0.5);
         }
     }
-    /* a centre exactly on a side, and one exactly at a corner */
-    double fixed[2][6] = {{600.2, 600.8, 600.5, 600.5, 600.5, 600.9}, {610.5, 610.9, 610.7, 610.5, 610.6, 610.95}};
-    for (int f = 0; f < 2; f++)
+    /* a centre exactly on a side, one exactly at a corner, one two steps of
+     * llvmpipe's 1/256-pixel grid outside a side (snapping may bring it in) */
+    double fixed[3][6] = {{600.2, 600.8, 600.5, 600.5, 600.5, 600.9},
+                          {610.5, 610.9, 610.7, 610.5, 610.6, 610.95},
+                          {620.2, 620.8, 620.5, 620.5 + 2.0 / 256, 620.5 + 2.0 / 256, 620.9}};
+    for (int f = 0; f < 3; f++)
         for (int k = 0; k < 3; k++)
             X[3 * f + k] = fixed[f][k], Y[3 * f + k] = fixed[f][3 + k];
     for (int centres_only = 0; centres_only < 2; centres_only++) {
@@ -349,7 +352,7 @@ static void test_unseen_triangles(void)
             for (int y = (int)fmin(fmin(ty[0], ty[1]), ty[2]) - 1; y <= (int)fmax(fmax(ty[0], ty[1]), ty[2]) + 1; y++)
                 for (int x = (int)fmin(fmin(tx[0], tx[1]), tx[2]) - 1; x <= (int)fmax(fmax(tx[0], tx[1]), tx[2]) + 1;
                      x++)
-                    if (holds_centre(tx, ty, x + 0.5, y + 0.5, 1e-3)) {
+                    if (holds_centre(tx, ty, x + 0.5, y + 0.5, 1.0 / 256)) { /* two steps of llvmpipe's grid */
                         if (wrong++ < 5)
                             fprintf(stderr, "  triangle %d left out holds pixel centre (%d.5, %d.5)\n", t, x, y);
                     }
@@ -357,7 +360,8 @@ static void test_unseen_triangles(void)
         CHECK(wrong == 0, "unseen triangles: %d pixel centres in triangles left out", wrong);
         CHECK(centres_only ? left_out > NTRI / 10 : left_out == 0, "unseen triangles: %d of %d left out (centres_only %d)",
               left_out, NTRI, centres_only);
-        CHECK(listed[0] && listed[1], "unseen triangles: a centre on a side or at a corner is seen (%d %d)", listed[0], listed[1]);
+        CHECK(listed[0] && listed[1] && listed[2], "unseen triangles: a centre on a side, at a corner, just outside: seen %d %d %d",
+              listed[0], listed[1], listed[2]);
         printf("unseen triangles (centres_only %d): %d of %d left out, %zu vertices added\n", centres_only, left_out,
                NTRI, added);
         lgl_refine_mesh_free(&m);
