@@ -44,6 +44,7 @@ bool lgl_refine_compact(const lgl_refine_mesh *m, lgl_refine_mesh *sub, unsigned
         memcpy(sub->width, m->width, sizeof m->width);
     }
     memcpy(sub->has_lit, m->has_lit, sizeof m->has_lit);
+    sub->material_channel = m->material_channel;
     sub->nverts = 0;
     memset(remap, 0xff, m->nverts * sizeof *remap);
     if (!map_list(m, &m->parents, sub, &sub->parents, remap))

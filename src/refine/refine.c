@@ -95,6 +95,7 @@ void lgl_refine_work_free(lgl_refine_work *w)
     free(w->cand);
     free(w->inner);
     lgl_refine_mesh_free(&w->stage);
+    free(w->own_plan);
     free(w);
 }
 
@@ -169,6 +170,30 @@ void lgl_refine_interpolate_lit(lgl_refine_mesh *dst, size_t at, const lgl_refin
                                 const float *weights, int nc)
 {
     interpolate(dst, at, src, corners, weights, nc, 3);
+    if (src->material_channel) /* lighting reads it too */
+        blend_channel(dst, at, src, corners, weights, nc, src->material_channel, LGL_REFINE_MATERIAL_WIDTH);
+}
+
+void lgl_refine_material_pack(const lgl_material_params m[2], float *out)
+{
+    for (int f = 0; f < 2; f++) {
+        const double *part[4] = {m[f].emission, m[f].ambient, m[f].diffuse, m[f].specular};
+        for (int k = 0; k < 4; k++)
+            for (int j = 0; j < 4; j++)
+                *out++ = (float)part[k][j];
+        *out++ = (float)m[f].shininess;
+    }
+}
+
+static void material_unpack(const float *in, lgl_material_params m[2])
+{
+    for (int f = 0; f < 2; f++) {
+        double *part[4] = {m[f].emission, m[f].ambient, m[f].diffuse, m[f].specular};
+        for (int k = 0; k < 4; k++)
+            for (int j = 0; j < 4; j++)
+                part[k][j] = *in++;
+        m[f].shininess = *in++;
+    }
 }
 
 bool refine_append(lgl_refine_mesh *dst, const lgl_refine_mesh *src, size_t s)
@@ -202,7 +227,41 @@ bool refine_push_triangle(lgl_refine_tris *l, unsigned a, unsigned b, unsigned c
     return true;
 }
 
+static void light_through(lgl_refine_work *w, const lgl_plan *plan, lgl_refine_mesh *m, size_t from, size_t n);
+
+/* Vertices with a material of their own (material_channel): each run of
+ * vertices with the same material lit through the plan brought up to date
+ * with it (lgl_plan_update: the light x material products again). */
+static void light_own_materials(lgl_refine_work *w, const lgl_plan *plan, lgl_refine_mesh *m, size_t from, size_t n)
+{
+    if (!w->own_plan && !(w->own_plan = malloc(sizeof *w->own_plan))) {
+        light_through(w, plan, m, from, n); /* no memory: the draw's material */
+        return;
+    }
+    *w->own_plan = *plan;
+    lgl_env env = plan->env;
+    const float *mat = m->data[m->material_channel];
+    for (size_t i = 0, j; i < n; i = j) {
+        const float *own = mat + (from + i) * LGL_REFINE_MATERIAL_WIDTH;
+        for (j = i + 1; j < n && memcmp(mat + (from + j) * LGL_REFINE_MATERIAL_WIDTH, own,
+                                        LGL_REFINE_MATERIAL_WIDTH * sizeof(float)) == 0;
+             j++)
+            ;
+        material_unpack(own, env.material);
+        lgl_plan_update(w->own_plan, &env, plan->precision);
+        light_through(w, w->own_plan, m, from + i, j - i);
+    }
+}
+
 void refine_light(lgl_refine_work *w, const lgl_plan *plan, lgl_refine_mesh *m, size_t from, size_t n)
+{
+    if (m->material_channel)
+        light_own_materials(w, plan, m, from, n);
+    else
+        light_through(w, plan, m, from, n);
+}
+
+static void light_through(lgl_refine_work *w, const lgl_plan *plan, lgl_refine_mesh *m, size_t from, size_t n)
 {
     float *s = w->soa;
     for (size_t done = 0; done < n; done += SOA_CHUNK) {
@@ -484,6 +543,7 @@ static bool prepare_work(lgl_refine_work **wp, const lgl_refine_mesh *m)
     if (!w->soa && !(w->soa = malloc(11 * SOA_CHUNK * sizeof(float))))
         return false;
     w->stage.nchannels = m->nchannels;
+    w->stage.material_channel = m->material_channel;
     for (int k = 0; k < m->nchannels; k++) {
         if (w->stage.width[k] != m->width[k]) { /* a different layout: reallocated */
             free(w->stage.data[k]);

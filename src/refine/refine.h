@@ -25,8 +25,13 @@
 
 /* Channels: 0 position (4), 1 normal (3), 2 colour (4, read by lighting
  * only with colour material), then up to LGL_REFINE_MAX_CHANNELS - 3 more,
- * interpolated linearly. */
-enum { LGL_REFINE_MAX_CHANNELS = 12, LGL_REFINE_POS = 0, LGL_REFINE_NRM = 1, LGL_REFINE_COL = 2 };
+ * interpolated linearly.  One of those may be the vertices' own material
+ * (material_channel). */
+enum { LGL_REFINE_MAX_CHANNELS = 13, LGL_REFINE_POS = 0, LGL_REFINE_NRM = 1, LGL_REFINE_COL = 2 };
+
+/* A material channel's floats: front then back, each emission, ambient,
+ * diffuse, specular (4 each) and shininess. */
+enum { LGL_REFINE_MATERIAL_WIDTH = 34 };
 
 /* The per-edge cap: an edge is halved at most this many times (32 pieces),
  * and a triangle's inner grid is at most this fine. */
@@ -41,6 +46,11 @@ typedef struct lgl_refine_mesh {
     int nchannels;
     int width[LGL_REFINE_MAX_CHANNELS];
     float *data[LGL_REFINE_MAX_CHANNELS]; /* width floats per vertex */
+    /* 0, or the channel (LGL_REFINE_MATERIAL_WIDTH wide) holding each
+     * vertex's material where glMaterial changed between the vertices: new
+     * vertices get it interpolated and are lit with it (the plan's own
+     * material otherwise). */
+    int material_channel;
     /* Lit colours, 4 per vertex: [0] front, [1] front secondary, [2] back,
      * [3] back secondary; an entry is used when has_lit[k]. */
     bool has_lit[4];
@@ -84,6 +94,9 @@ bool lgl_refine_reserve(lgl_refine_mesh *m, size_t n);
  * memory (the output is then not usable). */
 size_t lgl_refine(lgl_refine_work **w, const lgl_plan *plan, const lgl_refine_params *p, lgl_refine_mesh *m,
                   const unsigned *tris, size_t ntris);
+
+/* Material m (front and back) as a material channel's floats. */
+void lgl_refine_material_pack(const lgl_material_params m[2], float *out);
 
 void lgl_refine_mesh_free(lgl_refine_mesh *m);
 /* Free the vertex buffers only (for a new channel layout), keeping the

@@ -72,6 +72,7 @@ struct lgl_refine_work {
     refine_inner *inner; /* kept interior pixel-centre points, by triangle */
     size_t ninner, inner_cap;
     lgl_refine_mesh stage; /* candidate vertices, lit before they are kept */
+    lgl_plan *own_plan;    /* the plan with a vertex's own material (refine.c) */
     float *soa;            /* lighting staging */
 };
 

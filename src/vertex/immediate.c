@@ -16,6 +16,8 @@ void lgl_immediate_free(lgl_immediate *im)
     free(im->col);
     free(im->tex);
     free(im->events);
+    free(im->seg_material);
+    free(im->seg_first);
     free(im->seq);
     lgl_imm_attribs_free(im);
     lgl_buffer_table_unref(im->buffers);
@@ -179,6 +181,31 @@ static bool tex0_constant(const lgl_immediate *im)
     return true;
 }
 
+/* The material vertices from `first` on are lit with, noted for adaptive
+ * shading; without memory the notes stop (nseg 0: it steps aside). */
+static void note_material(lgl_context *c, size_t first, bool *ok)
+{
+    lgl_immediate *im = &c->imm;
+    if (!*ok)
+        return;
+    if (im->nseg == im->seg_cap) {
+        size_t cap = im->seg_cap ? 2 * im->seg_cap : 8;
+        lgl_material_params(*m)[2] = realloc(im->seg_material, cap * sizeof *m);
+        if (m)
+            im->seg_material = m;
+        size_t *f = m ? realloc(im->seg_first, cap * sizeof *f) : NULL;
+        if (!f) {
+            *ok = false;
+            im->nseg = 0;
+            return;
+        }
+        im->seg_first = f;
+        im->seg_cap = cap;
+    }
+    memcpy(im->seg_material[im->nseg], c->st.env.material, sizeof c->st.env.material);
+    im->seg_first[im->nseg++] = first;
+}
+
 static void light_and_emit(lgl_context *c)
 {
     lgl_immediate *im = &c->imm;
@@ -191,10 +218,14 @@ static void light_and_emit(lgl_context *c)
     lgl_client_array col = {.enabled = true, .size = 4, .type = GL_FLOAT, .ptr = im->col};
     lgl_lit_source src = {.vertex = &pos, .normal = &nrm, .color = &col};
     size_t ev = 0;
+    bool noted = true;
+    im->nseg = 0;
     for (size_t start = 0; start < im->count;) {
         while (ev < im->nevents && im->events[ev].at <= start)
             apply_event(c, &im->events[ev++]);
         size_t stop = ev < im->nevents ? im->events[ev].at : im->count;
+        if (im->nevents > 0)
+            note_material(c, start, &noted);
         lgl_lit_batch seg = {
             .front = out.front + 4 * start,
             .front_secondary = out.front_secondary ? out.front_secondary + 4 * start : NULL,

@@ -67,14 +67,16 @@ void lgl_refine_scratch_free(lgl_refine_scratch *r)
 
 /* Refinement steps aside where it would change what the program observes
  * (feedback and selection, polygon modes other than fill, whose edges and
- * points would multiply), where it has nothing to do (flat shading), where
- * the draw is a later pass over depth laid down before (GL_EQUAL: the
- * original triangles match that depth, refined ones only to rounding), and
- * where glMaterial changed between the vertices (each vertex was lit with
- * its own material; new ones would have none). */
+ * points would multiply), where it has nothing to do (flat shading), and
+ * where the draw is a later pass over depth laid down before (GL_EQUAL: the
+ * original triangles match that depth, refined ones only to rounding).
+ * Where glMaterial changed between the vertices, new vertices get the
+ * material interpolated (a channel of the mesh), unless the materials
+ * could not be noted (no memory). */
 static bool refinement_applies(lgl_context *c, const lgl_emit_call *e)
 {
-    if (!c->adaptive || e->mode < GL_TRIANGLES || e->mode > GL_POLYGON || (e->imm && e->imm->nevents > 0))
+    if (!c->adaptive || e->mode < GL_TRIANGLES || e->mode > GL_POLYGON ||
+        (e->imm && e->imm->nevents > 0 && e->imm->nseg == 0))
         return false;
     const lgl_gl_table *gl = &c->gl;
     GLint v[2] = {0, 0};
@@ -123,6 +125,13 @@ static void set_layout(lgl_context *c, const lgl_emit_call *e, lgl_refine_mesh *
         l->fog_channel = m->nchannels;
         m->width[m->nchannels++] = 1;
     }
+    m->material_channel = 0;
+    if (e->imm && e->imm->nevents > 0) {
+        m->material_channel = m->nchannels;
+        m->width[m->nchannels++] = LGL_REFINE_MATERIAL_WIDTH;
+    }
+    for (int k = m->nchannels; k < LGL_REFINE_MAX_CHANNELS; k++)
+        m->width[k] = 0;
 }
 
 /* Vertices [first, first + n) of a client array (or the current value
@@ -183,6 +192,14 @@ static void gather_immediate(const lgl_immediate *im, lgl_refine_mesh *m, const 
             memcpy(m->data[l->unit_channel[u]], im->texn[u], 4 * n * sizeof(float));
     if (l->fog_channel)
         memcpy(m->data[l->fog_channel], im->fog, n * sizeof(float));
+    if (m->material_channel) { /* each vertex's material, as it was lit */
+        float *out = m->data[m->material_channel];
+        for (size_t k = 0; k < im->nseg; k++) {
+            size_t end = k + 1 < im->nseg ? im->seg_first[k + 1] : n;
+            for (size_t i = im->seg_first[k]; i < end; i++)
+                lgl_refine_material_pack(im->seg_material[k], out + i * LGL_REFINE_MATERIAL_WIDTH);
+        }
+    }
 }
 
 static void copy_lit(lgl_refine_mesh *m, const lgl_emit_call *e, size_t first, size_t n)

@@ -81,6 +81,12 @@ typedef struct lgl_immediate {
     bool secondary_set; /* the backend's current secondary colour is behind */
     lgl_mat_event *events;
     size_t nevents, cap_events;
+    /* While the draw is lit: the material each run of vertices was lit
+     * with, from vertex seg_first[k] on (adaptive shading interpolates it
+     * on new vertices); nseg 0 when it could not be kept. */
+    lgl_material_params (*seg_material)[2];
+    size_t *seg_first;
+    size_t nseg, seg_cap;
     lgl_buffer_table *buffers;
     lgl_eval_maps *eval;
     /* glBegin replayed from a display list: GL_QUADS are drawn as Mesa

@@ -2,7 +2,8 @@
  * crack-freeness (a closed sphere drawn with stencil increment, culling and
  * depth off, must count every pixel exactly as vertex shading does) from
  * every source and triangle primitive, the attributes of new vertices
- * (texture coordinates, colour material, fog coordinate, two-sided), the
+ * (texture coordinates, colour material, fog coordinate, two-sided,
+ * glMaterial inside glBegin/glEnd), the
  * budget, the cases where refinement steps aside, and GL_EQUAL multipass. */
 #define _GNU_SOURCE
 #define GL_GLEXT_PROTOTYPES 1
@@ -424,6 +425,29 @@ static void scene_two_sided(void)
     glDisable(GL_CLIP_PLANE0);
 }
 
+/* glMaterial between the vertices inside glBegin/glEnd: an emission of
+ * each vertex's own in green and blue (linear: new vertices must get it
+ * interpolated), the red highlight refined. */
+static void emit_with_material(const vert *v)
+{
+    GLfloat e[4] = {0, v->c[1], v->c[0], 1};
+    glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, e);
+    put(v);
+}
+
+static void scene_material(void)
+{
+    red_highlight_only();
+    for (int i = 0; i < STACKS; i++) {
+        glBegin(GL_QUAD_STRIP);
+        for (int j = 0; j <= SLICES; j++) {
+            vert a = grid(i, j), b = grid(i + 1, j);
+            emit_with_material(&a), emit_with_material(&b);
+        }
+        glEnd();
+    }
+}
+
 static void compare_green_blue(void (*scene)(void), const char *name)
 {
     static unsigned char a[W * H * 4], b[W * H * 4];
@@ -458,6 +482,7 @@ static void test_attributes(void)
     compare_green_blue(scene_textured, "textured");
     compare_green_blue(scene_fog, "fog coordinate");
     compare_green_blue(scene_two_sided, "two-sided");
+    compare_green_blue(scene_material, "glMaterial");
 }
 
 /* Refinement steps aside: nothing refined, and the same output. */
@@ -476,20 +501,6 @@ static void aside_lines(void)
     for (int i = 0; i < (STACKS + 1) * (SLICES + 1); i++)
         put(&verts[i]);
     glEnd();
-}
-static void aside_material(void)
-{
-    GLfloat spec[4] = {1, 0.5f, 0, 1};
-    for (int i = 1; i < STACKS - 1; i++) {
-        glBegin(GL_QUAD_STRIP);
-        for (int j = 0; j <= SLICES; j++) {
-            vert a = grid(i, j), b = grid(i + 1, j);
-            if (j == 3)
-                glMaterialfv(GL_FRONT, GL_SPECULAR, spec);
-            put(&a), put(&b);
-        }
-        glEnd();
-    }
 }
 
 static void check_aside(void (*scene)(void), const char *name)
@@ -528,7 +539,6 @@ static void test_step_aside(void)
     check_aside(aside_points, "GL_POINT");
     check_aside(aside_lines, "lines and points");
     check_aside(aside_equal, "GL_EQUAL");
-    check_aside(aside_material, "glMaterial in glBegin/glEnd");
     GLenum modes[2] = {GL_FEEDBACK, GL_SELECT};
     for (int k = 0; k < 2; k++) {
         GLint va, vb;
