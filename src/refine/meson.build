@@ -1,7 +1,7 @@
 # src/refine: adaptive shading, GL-free; new vertices are lit through
 # src/light.  A static library linked into liblitgl.so.
 refine_lib = static_library('litgl_refine',
-  files('refine.c', 'fill.c', 'samples.c', 'outline.c', 'compact.c', 'triangulate.c', 'visible.c'),
+  files('refine.c', 'fill.c', 'samples.c', 'fan.c', 'outline.c', 'compact.c', 'triangulate.c', 'visible.c'),
   dependencies: light_dep,
   pic: true)
 

@@ -32,6 +32,12 @@ typedef struct refine_segment {
     double t0, t1;
 } refine_segment;
 
+/* Pixels: a pixel centre nearer an edge than this is on it (the
+ * rasterizer's snapping and float rounding could otherwise put it on
+ * either side of a piece's edge); an end this near is its vertex
+ * (samples.c, fan.c). */
+#define SAMPLE_MARGIN (1.0 / 64)
+
 /* A pixel centre a small edge or triangle covers (samples.c): its owner
  * (edge or triangle), its weights over the owner's vertices (object
  * space, so perspective-correct) and, for an edge, the parameter from a. */
@@ -121,7 +127,8 @@ bool refine_sample_edges(lgl_refine_work *w, const lgl_plan *plan, const lgl_ref
 bool refine_sample_interiors(lgl_refine_work *w, const lgl_plan *plan, const lgl_refine_params *p,
                              lgl_refine_mesh *m, const unsigned *tris, size_t ntris, size_t budget, size_t *used);
 /* Triangle t (level 0) as a fan about its first interior point, the others
- * inserted in the piece holding them; its edges' points on its boundary. */
+ * inserted in the piece holding them; its edges' points on its boundary
+ * (fan.c). */
 bool refine_fan_fill(lgl_refine_work *w, const lgl_refine_params *p, lgl_refine_mesh *m, const unsigned *corner,
                      size_t t);
 
