@@ -115,9 +115,13 @@ static bool edge_candidates(lgl_refine_work *w, const lgl_refine_params *p, unsi
     double dx = B[0] - A[0], dy = B[1] - A[1], len = length(dx, dy);
     if (!(len > 2 * SAMPLE_MARGIN))
         return true;
+    /* only centres within the margin of the edge's box can be within the
+     * margin of the edge: most small edges' boxes hold none */
     int x0, x1, y0, y1;
-    centre_range(A[0], B[0], B[0], &x0, &x1);
-    centre_range(A[1], B[1], B[1], &y0, &y1);
+    tight_range(A[0], B[0], B[0], &x0, &x1);
+    tight_range(A[1], B[1], B[1], &y0, &y1);
+    if (x0 > x1 || y0 > y1)
+        return true;
     bool shallow = fabs(dx) >= fabs(dy);
     int lo = shallow ? x0 : y0, hi = shallow ? x1 : y1;
     if (hi - lo >= MAX_LINE_CELLS) { /* not reached below the sampling size: the whole box */
