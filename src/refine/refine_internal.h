@@ -32,6 +32,12 @@ typedef struct refine_segment {
     double t0, t1;
 } refine_segment;
 
+/* Pixels: a pixel centre nearer an edge than this is on it (the
+ * rasterizer's snapping and float rounding could otherwise put it on
+ * either side of a piece's edge); an end this near is its vertex
+ * (samples.c, fan.c). */
+#define SAMPLE_MARGIN (1.0 / 64)
+
 /* A pixel centre a small edge or triangle covers (samples.c): its owner
  * (edge or triangle), its weights over the owner's vertices (object
  * space, so perspective-correct) and, for an edge, the parameter from a. */
@@ -65,11 +71,14 @@ struct lgl_refine_work {
     size_t level_cap;
     bool *split; /* per triangle: a side has points (fill.c) */
     size_t split_cap;
+    bool *visible; /* per triangle: can reach a pixel (visible.c) */
+    size_t visible_cap;
     refine_sample *cand; /* pixel-centre candidates (samples.c) */
     size_t cand_cap;
     refine_inner *inner; /* kept interior pixel-centre points, by triangle */
     size_t ninner, inner_cap;
     lgl_refine_mesh stage; /* candidate vertices, lit before they are kept */
+    lgl_plan *own_plan;    /* the plan with a vertex's own material (refine.c) */
     float *soa;            /* lighting staging */
 };
 
@@ -118,9 +127,14 @@ bool refine_sample_edges(lgl_refine_work *w, const lgl_plan *plan, const lgl_ref
 bool refine_sample_interiors(lgl_refine_work *w, const lgl_plan *plan, const lgl_refine_params *p,
                              lgl_refine_mesh *m, const unsigned *tris, size_t ntris, size_t budget, size_t *used);
 /* Triangle t (level 0) as a fan about its first interior point, the others
- * inserted in the piece holding them; its edges' points on its boundary. */
+ * inserted in the piece holding them; its edges' points on its boundary
+ * (fan.c). */
 bool refine_fan_fill(lgl_refine_work *w, const lgl_refine_params *p, lgl_refine_mesh *m, const unsigned *corner,
                      size_t t);
+
+/* Which triangles can make a fragment (visible.c): w->visible[t], from
+ * w->win; all of them unless p->centres_only.  False when out of memory. */
+bool refine_mark_visible(lgl_refine_work *w, const lgl_refine_params *p, const unsigned *tris, size_t ntris);
 
 /* The outline (outline.c): a triangle's facing in the window (+1
  * counter-clockwise, -1, 0 degenerate or not measurable), from w->win;
