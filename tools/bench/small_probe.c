@@ -5,7 +5,8 @@
  * PATH 0 arrays, 1 immediate, 2 display list; MODE 0 litgl lit, 1 Mesa
  * lit, 2 Mesa unlit.  It draws FRAMES + 1 frames (one warm-up); count
  * small_frame only and take the difference of two FRAMES:
- *   valgrind --tool=callgrind --toggle-collect=small_frame ... */
+ *   valgrind --tool=callgrind --toggle-collect=small_frame ...
+ * LITGL_BENCH_SMALL_DUMP=FILE writes the last frame's RGBA bytes. */
 #define _POSIX_C_SOURCE 200809L
 
 #include <stdlib.h>

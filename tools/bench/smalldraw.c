@@ -197,6 +197,21 @@ static void small_compare(const small_ctx *a, const small_ctx *b, int w, int h, 
     }
 }
 
+/* LITGL_BENCH_SMALL_DUMP=FILE: the last frame of the one mode drawn
+ * (LITGL_BENCH_SMALL_ONLY) written raw, RGBA, so that a change to litgl
+ * can be checked to leave the image's bytes as they were. */
+static void small_dump(const small_ctx *ctx, int only, int w, int h)
+{
+    const char *path = getenv("LITGL_BENCH_SMALL_DUMP");
+    if (!path || only < 0 || only >= SMALL_MODE_COUNT)
+        return;
+    FILE *f = fopen(path, "wb");
+    if (!f || fwrite(ctx[only].pixels, 4, (size_t)w * h, f) != (size_t)w * h)
+        fprintf(stderr, "litgl-bench: cannot write %s\n", path);
+    if (f)
+        fclose(f);
+}
+
 int bench_small(const bench_options *o, bench_small_results *r)
 {
     int w = o->quick ? 64 : 256, h = w;
@@ -243,6 +258,7 @@ int bench_small(const bench_options *o, bench_small_results *r)
         small_compare(&ctx[SMALL_LITGL], &ctx[SMALL_MESA_LIT], w, h, &r->differing_bytes[p], &r->max_difference[p]);
     }
     free(t);
+    small_dump(ctx, only, w, h);
     for (int k = 0; k < SMALL_MODE_COUNT; k++) {
         OSMesaMakeCurrent(ctx[k].ctx, ctx[k].pixels, GL_UNSIGNED_BYTE, w, h);
         glDeleteLists(ctx[k].list, 1);
