@@ -30,9 +30,17 @@ static void draw(const lgl_gl_table *gl, const lgl_emit_call *e)
         gl->DrawArrays(e->mode, e->first, e->count);
 }
 
-static void pass(const lgl_gl_table *gl, const lgl_emit_call *e, const float *color, const float *secondary)
+/* The colour array set only when it points elsewhere than the lent one
+ * already does: a per-object program lights every object into the same
+ * scratch, and each glColorPointer makes the backend validate its vertex
+ * arrays again at the next draw. */
+static void pass(lgl_context *c, const lgl_emit_call *e, const float *color, const float *secondary)
 {
-    gl->ColorPointer(4, GL_FLOAT, 0, color);
+    const lgl_gl_table *gl = &c->gl;
+    if (c->lent_color != color) {
+        gl->ColorPointer(4, GL_FLOAT, 0, color);
+        c->lent_color = color;
+    }
     if (secondary)
         gl->SecondaryColorPointer(3, GL_FLOAT, 4 * sizeof(float), secondary);
     draw(gl, e);
@@ -156,18 +164,19 @@ static void two_sided(lgl_context *c, const lgl_emit_call *e)
     const lgl_state *s = &c->st;
     if (s->cull_face) {
         if (s->cull_mode == GL_FRONT)
-            pass(gl, e, e->back, e->back_sec);
+            pass(c, e, e->back, e->back_sec);
         else
-            pass(gl, e, e->front, e->front_sec); /* GL_BACK; FRONT_AND_BACK draws no polygon */
+            pass(c, e, e->front, e->front_sec); /* GL_BACK; FRONT_AND_BACK draws no polygon */
         return;
     }
+    c->lent_color = NULL; /* the pass-through program sets the colour array itself */
     if (lgl_twoside_program_draw(c, e, draw))
         return;
     gl->Enable(GL_CULL_FACE);
     gl->CullFace(GL_BACK);
-    pass(gl, e, e->front, e->front_sec);
+    pass(c, e, e->front, e->front_sec);
     gl->CullFace(GL_FRONT);
-    pass(gl, e, e->back, e->back_sec);
+    pass(c, e, e->back, e->back_sec);
     gl->CullFace(s->cull_mode);
     gl->Disable(GL_CULL_FACE);
 }
@@ -217,8 +226,10 @@ void lgl_emit_lit(lgl_context *c, const lgl_emit_call *e)
     }
     if (e->imm && !reuse)
         bind_immediate(gl, s, e->imm);
-    if (!c->color_lent)
+    if (!c->color_lent) {
         set_client(gl, GL_COLOR_ARRAY, true);
+        c->lent_color = NULL; /* the backend's colour pointer is the program's */
+    }
     c->color_lent = true;
     /* With lighting on, colour sum always applies and the secondary colour
      * is lighting's: the specular sum, or zero. */
@@ -232,7 +243,7 @@ void lgl_emit_lit(lgl_context *c, const lgl_emit_call *e)
     if (e->back && is_polygon(e->mode))
         two_sided(c, e);
     else
-        pass(gl, e, e->front, e->front_sec);
+        pass(c, e, e->front, e->front_sec);
 
     if (separate != s->color_sum)
         set_cap(gl, GL_COLOR_SUM, s->color_sum);

@@ -55,6 +55,7 @@ typedef struct lgl_context {
      * next (src/backend/emit.c); lgl_arrays_settle gives the program's
      * back before anything else reaches the backend. */
     bool color_lent;
+    const float *lent_color; /* while color_lent: the colour pointer the backend has, or NULL */
     /* Also lent, after a lit glBegin/glEnd of vertices, normals and unit
      * 0's coordinates only: litgl's immediate-mode arrays as the vertex,
      * normal and (tex0_constant false) unit 0 arrays, these pointers;
