@@ -75,6 +75,7 @@ void lgl_vertex_begin(lgl_context *c, GLenum mode)
     im->nevents = 0;
     im->varied = 0;
     im->secondary_set = false;
+    im->tex0_known_constant = false;
     im->from_list = c->dl.depth > 0;
     memcpy(im->tex0_begin, c->st.texcoord[0], sizeof im->tex0_begin);
     lgl_eval_invalidate(im->eval);
@@ -182,7 +183,7 @@ static bool tex0_constant(const lgl_immediate *im)
 static void light_and_emit(lgl_context *c)
 {
     lgl_immediate *im = &c->imm;
-    im->tex0_constant = tex0_constant(im);
+    im->tex0_constant = im->tex0_known_constant || tex0_constant(im);
     lgl_lit_batch out;
     if (!lgl_scratch_outputs(c, im->count, &out))
         return;
@@ -191,9 +192,12 @@ static void light_and_emit(lgl_context *c)
     lgl_client_array col = {.enabled = true, .size = 4, .type = GL_FLOAT, .ptr = im->col};
     lgl_lit_source src = {.vertex = &pos, .normal = &nrm, .color = &col};
     size_t ev = 0;
+    bool plan_current = true; /* lgl_scratch_outputs brought it up to date */
     for (size_t start = 0; start < im->count;) {
-        while (ev < im->nevents && im->events[ev].at <= start)
-            apply_event(c, &im->events[ev++]);
+        for (; ev < im->nevents && im->events[ev].at <= start; ev++) {
+            apply_event(c, &im->events[ev]);
+            plan_current = false;
+        }
         size_t stop = ev < im->nevents ? im->events[ev].at : im->count;
         lgl_lit_batch seg = {
             .front = out.front + 4 * start,
@@ -201,7 +205,12 @@ static void light_and_emit(lgl_context *c)
             .back = out.back ? out.back + 4 * start : NULL,
             .back_secondary = out.back_secondary ? out.back_secondary + 4 * start : NULL,
         };
-        lgl_light_range(c, &src, start, stop - start, &seg);
+        /* only a glMaterial applied since can have changed the plan */
+        if (plan_current)
+            lgl_light_range_soa(c, &src, start, stop - start, &seg, c->scratch.soa);
+        else
+            lgl_light_range(c, &src, start, stop - start, &seg);
+        plan_current = true;
         start = stop;
     }
     while (ev < im->nevents)
@@ -290,8 +299,15 @@ void lgl_vertex_replay_block(lgl_context *c, const lgl_vertex_block *b)
     } else {
         memcpy(im->pos, b->pos, n * 4 * sizeof(float));
         fill_rows(im->nrm, b->nrm, s->normal, b->from[0], n, 3);
-        fill_rows(im->col, b->col, s->color, b->from[1], n, 4);
-        fill_rows(im->tex, b->tex, s->texcoord[0], b->from[2], n, 4);
+        /* Colours are read by the kernel for colour material only, unit
+         * 0's rows by the emission only when they vary; adaptive
+         * shading reads both.  A block that never sets unit 0 has its
+         * glBegin value throughout, which then needs no check. */
+        if (s->color_material || c->adaptive)
+            fill_rows(im->col, b->col, s->color, b->from[1], n, 4);
+        if (b->set[2] || c->adaptive)
+            fill_rows(im->tex, b->tex, s->texcoord[0], b->from[2], n, 4);
+        im->tex0_known_constant = !b->set[2];
         im->count = n;
     }
     if (b->set[0])

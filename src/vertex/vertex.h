@@ -68,6 +68,9 @@ typedef struct lgl_immediate {
      * draws them from its current value and needs no array. */
     float tex0_begin[4];
     bool tex0_constant;
+    /* Set by a replayed list block that never sets unit 0 (its rows then
+     * hold tex0_begin, or are not written): tex0_constant without a check. */
+    bool tex0_known_constant;
     /* Attributes kept per vertex only once they change inside this
      * glBegin/glEnd (bit u of `varied` for texture unit u >= 1, and
      * LGL_VARIED_FOG, LGL_VARIED_EDGE): until then every vertex has the
