@@ -16,7 +16,7 @@ lgl_stats lgl_statistics;
  * costs a __tls_get_addr call each time (Mesa's own dispatch pointer is
  * initial-exec for the same reason; glibc keeps static TLS room for
  * libraries loaded later). */
-static _Thread_local lgl_context *tls_current __attribute__((tls_model("initial-exec")));
+_Thread_local lgl_context *lgl_tls_current __attribute__((tls_model("initial-exec")));
 /* Guards the lists below and every context's winsys bookkeeping (binds,
  * doomed, ready).  Binding takes it, so a context handed from
  * one thread to another is seen whole by the second. */
@@ -214,7 +214,7 @@ static bool release_locked(lgl_context *c)
 void lgl_context_bind(lgl_context *c)
 {
     pthread_once(&release_once, make_release_key);
-    lgl_context *old = tls_current, *dead = NULL;
+    lgl_context *old = lgl_tls_current, *dead = NULL;
     pthread_mutex_lock(&contexts_lock);
     if (old != c) {
         if (old && release_locked(old))
@@ -225,13 +225,13 @@ void lgl_context_bind(lgl_context *c)
     if (c)
         make_ready(c);
     pthread_mutex_unlock(&contexts_lock);
-    tls_current = c;
+    lgl_tls_current = c;
     pthread_setspecific(release_key, c);
     if (dead)
         context_free(dead);
 }
 
-lgl_context *lgl_context_bound(void) { return tls_current; }
+lgl_context *lgl_context_bound(void) { return lgl_tls_current; }
 
 void *lgl_context_proc(const lgl_context *c, const char *name)
 {
@@ -269,8 +269,8 @@ void lgl_context_destroy_ws(enum lgl_winsys ws, void *key, bool unbind_here)
     lgl_context *c = *link;
     if (c) {
         *link = c->next;
-        if (unbind_here && tls_current == c) {
-            tls_current = NULL;
+        if (unbind_here && lgl_tls_current == c) {
+            lgl_tls_current = NULL;
             pthread_setspecific(release_key, NULL);
             c->binds--;
         }
@@ -325,11 +325,7 @@ static lgl_context *get_default(void)
     return c;
 }
 
-lgl_context *lgl_cur(void)
-{
-    lgl_context *c = tls_current;
-    return c ? c : get_default();
-}
+lgl_context *lgl_cur_default(void) { return get_default(); }
 
 const lgl_gl_table *lgl_forward_table(void) { return &lgl_cur()->gl; }
 

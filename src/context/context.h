@@ -96,7 +96,15 @@ void lgl_vao_emit_end(lgl_context *c);
 /* The current context of this thread; when the program never bound one
  * through an interposed MakeCurrent, a process default context backed by
  * whatever GL comes next in symbol order.  Never NULL. */
-lgl_context *lgl_cur(void);
+extern _Thread_local lgl_context *lgl_tls_current __attribute__((tls_model("initial-exec")));
+lgl_context *lgl_cur_default(void);
+/* Inline: every GL call asks for it, twice for a handler behind the
+ * generated entry point (glVertex, glNormal per vertex). */
+static inline lgl_context *lgl_cur(void)
+{
+    lgl_context *c = lgl_tls_current;
+    return __builtin_expect(c != NULL, 1) ? c : lgl_cur_default();
+}
 
 /* The program's colour array back in the backend when litgl's is lent
  * (emit.c): called by every executor but the few that cannot see it
