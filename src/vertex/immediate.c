@@ -4,6 +4,9 @@
  * straight through to the backend. */
 #include <stdlib.h>
 #include <string.h>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 #include "backend.h"
 #include "context.h"
@@ -174,7 +177,22 @@ static void list_quads(lgl_immediate *im, lgl_emit_call *e)
  * copies costs the backend more than the draw reads from it. */
 static bool tex0_constant(const lgl_immediate *im)
 {
-    for (size_t i = 0; i < im->count; i++)
+    size_t i = 0;
+#ifdef __SSE2__
+    /* The same bitwise comparison, one vertex per 16-byte load, the
+     * lanes' equality accumulated and looked at every 8 vertices. */
+    __m128i begin = _mm_loadu_si128((const __m128i *)(const void *)im->tex0_begin);
+    for (; i + 8 <= im->count; i += 8) {
+        __m128i all = _mm_set1_epi32(-1);
+        for (size_t k = 0; k < 8; k++) {
+            __m128i t = _mm_loadu_si128((const __m128i *)(const void *)(im->tex + 4 * (i + k)));
+            all = _mm_and_si128(all, _mm_cmpeq_epi32(t, begin));
+        }
+        if (_mm_movemask_epi8(all) != 0xffff)
+            return false;
+    }
+#endif
+    for (; i < im->count; i++)
         if (memcmp(im->tex + 4 * i, im->tex0_begin, sizeof im->tex0_begin) != 0)
             return false;
     return true;
