@@ -4,6 +4,9 @@
  * straight through to the backend. */
 #include <stdlib.h>
 #include <string.h>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 #include "backend.h"
 #include "context.h"
@@ -77,6 +80,7 @@ void lgl_vertex_begin(lgl_context *c, GLenum mode)
     im->nevents = 0;
     im->varied = 0;
     im->secondary_set = false;
+    im->tex0_known_constant = false;
     im->from_list = c->dl.depth > 0;
     memcpy(im->tex0_begin, c->st.texcoord[0], sizeof im->tex0_begin);
     lgl_eval_invalidate(im->eval);
@@ -175,7 +179,22 @@ static void list_quads(lgl_immediate *im, lgl_emit_call *e)
  * copies costs the backend more than the draw reads from it. */
 static bool tex0_constant(const lgl_immediate *im)
 {
-    for (size_t i = 0; i < im->count; i++)
+    size_t i = 0;
+#ifdef __SSE2__
+    /* The same bitwise comparison, one vertex per 16-byte load, the
+     * lanes' equality accumulated and looked at every 8 vertices. */
+    __m128i begin = _mm_loadu_si128((const __m128i *)(const void *)im->tex0_begin);
+    for (; i + 8 <= im->count; i += 8) {
+        __m128i all = _mm_set1_epi32(-1);
+        for (size_t k = 0; k < 8; k++) {
+            __m128i t = _mm_loadu_si128((const __m128i *)(const void *)(im->tex + 4 * (i + k)));
+            all = _mm_and_si128(all, _mm_cmpeq_epi32(t, begin));
+        }
+        if (_mm_movemask_epi8(all) != 0xffff)
+            return false;
+    }
+#endif
+    for (; i < im->count; i++)
         if (memcmp(im->tex + 4 * i, im->tex0_begin, sizeof im->tex0_begin) != 0)
             return false;
     return true;
@@ -209,7 +228,7 @@ static void note_material(lgl_context *c, size_t first, bool *ok)
 static void light_and_emit(lgl_context *c)
 {
     lgl_immediate *im = &c->imm;
-    im->tex0_constant = tex0_constant(im);
+    im->tex0_constant = im->tex0_known_constant || tex0_constant(im);
     lgl_lit_batch out;
     if (!lgl_scratch_outputs(c, im->count, &out))
         return;
@@ -220,9 +239,12 @@ static void light_and_emit(lgl_context *c)
     size_t ev = 0;
     bool noted = true;
     im->nseg = 0;
+    bool plan_current = true; /* lgl_scratch_outputs brought it up to date */
     for (size_t start = 0; start < im->count;) {
-        while (ev < im->nevents && im->events[ev].at <= start)
-            apply_event(c, &im->events[ev++]);
+        for (; ev < im->nevents && im->events[ev].at <= start; ev++) {
+            apply_event(c, &im->events[ev]);
+            plan_current = false;
+        }
         size_t stop = ev < im->nevents ? im->events[ev].at : im->count;
         if (im->nevents > 0)
             note_material(c, start, &noted);
@@ -232,7 +254,12 @@ static void light_and_emit(lgl_context *c)
             .back = out.back ? out.back + 4 * start : NULL,
             .back_secondary = out.back_secondary ? out.back_secondary + 4 * start : NULL,
         };
-        lgl_light_range(c, &src, start, stop - start, &seg);
+        /* only a glMaterial applied since can have changed the plan */
+        if (plan_current)
+            lgl_light_range_soa(c, &src, start, stop - start, &seg, c->scratch.soa);
+        else
+            lgl_light_range(c, &src, start, stop - start, &seg);
+        plan_current = true;
         start = stop;
     }
     while (ev < im->nevents)
@@ -321,8 +348,15 @@ void lgl_vertex_replay_block(lgl_context *c, const lgl_vertex_block *b)
     } else {
         memcpy(im->pos, b->pos, n * 4 * sizeof(float));
         fill_rows(im->nrm, b->nrm, s->normal, b->from[0], n, 3);
-        fill_rows(im->col, b->col, s->color, b->from[1], n, 4);
-        fill_rows(im->tex, b->tex, s->texcoord[0], b->from[2], n, 4);
+        /* Colours are read by the kernel for colour material only, unit
+         * 0's rows by the emission only when they vary; adaptive
+         * shading reads both.  A block that never sets unit 0 has its
+         * glBegin value throughout, which then needs no check. */
+        if (s->color_material || c->adaptive)
+            fill_rows(im->col, b->col, s->color, b->from[1], n, 4);
+        if (b->set[2] || c->adaptive)
+            fill_rows(im->tex, b->tex, s->texcoord[0], b->from[2], n, 4);
+        im->tex0_known_constant = !b->set[2];
         im->count = n;
     }
     if (b->set[0])
