@@ -50,6 +50,9 @@ endforeach
 # primitive, attributes, budget, step-aside cases, GL_EQUAL multipass.
 test_adaptive = executable('test_adaptive', 'test_adaptive.c', link_with: gl_harness, dependencies: gl_test_deps)
 test('adaptive', test_adaptive, suite: ['gl', 'refine'], timeout: 300)
+# Triangles covering no pixel centre still reach a multisampled framebuffer.
+test('adaptive-msaa', executable('test_adaptive_msaa', 'test_adaptive_msaa.c', link_with: gl_harness,
+  dependencies: gl_test_deps), suite: ['gl', 'refine'], timeout: 120)
 # LITGL_SPECULAR (Phong's specular, a litgl extension) through GL.
 test_phong_gl = executable('test_phong', 'test_phong.c', link_with: gl_harness, dependencies: gl_test_deps)
 test('phong-default', test_phong_gl, args: ['blinn'], suite: 'gl', env: ['LITGL_SPECULAR=', 'LITGL_BYPASS='])
