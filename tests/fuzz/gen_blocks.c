@@ -93,6 +93,31 @@ static bool mid_primitive(GLenum mode, int vertices)
     }
 }
 
+/* The components a vertex command gives the position. */
+static int vertex_size(int op)
+{
+    switch (op) {
+    case OP_VERTEX2F:
+    case OP_VERTEX2I:
+        return 2;
+    case OP_VERTEX4F:
+        return 4;
+    default:
+        return 3;
+    }
+}
+
+/* A vertex command of `size` components, in the form of `op`'s type where
+ * there is one. */
+static int vertex_of_size(int op, int size)
+{
+    if (size == 2)
+        return op == OP_VERTEX2I ? OP_VERTEX2I : OP_VERTEX2F;
+    if (size == 3)
+        return op == OP_VERTEX3D || op == OP_VERTEX3S ? op : OP_VERTEX3F;
+    return OP_VERTEX4F;
+}
+
 /* glBegin, at most 40 vertices and attributes (a glBegin/glEnd without
  * bound is excluded: issue 13 item 1, immediate mode buffers the whole
  * primitive, fixed on branch i13-fix), glEnd. */
@@ -105,6 +130,7 @@ static void gen_begin_block(fz_gen *g)
     int vertices = 0;
     /* the attribute commands a list's block had before its first vertex */
     uint64_t before_first[(OP_COUNT + 63) / 64] = {0};
+    int position_size = 0; /* the most components a vertex of a list's block had */
     for (int k = 0; k < n; k++) {
         int r = fz_below(g, 100);
         if (g->maybe_list) {
@@ -136,6 +162,17 @@ static void gen_begin_block(fz_gen *g)
             } else if (!fz_is_vertex(last->op) && vertices == 0) {
                 before_first[last->op / 64] |= 1ull << (last->op % 64);
             }
+            last = &g->s->call[g->s->n - 1];
+            if (fz_is_vertex(last->op) && vertices > 0 && vertex_size(last->op) > position_size)
+                /* A position grown after the block's first vertex is the
+                 * same cut of Mesa's vertex store (upgrade_vertex): Mesa
+                 * alone then answers no error at all, glEnd and glEndList
+                 * outside glBegin and a list included
+                 * (found/list-vertex-grow-mid-primitive-seed1.c): the
+                 * vertex keeps the block's size instead. */
+                last->op = vertex_of_size(last->op, position_size);
+            if (fz_is_vertex(last->op) && vertex_size(last->op) > position_size)
+                position_size = vertex_size(last->op);
             vertices += fz_is_vertex(g->s->call[g->s->n - 1].op);
             continue;
         }
