@@ -48,9 +48,13 @@ static GLenum format_error(GLint size, GLint min_size, GLint max_size, GLenum ty
 static bool pointer(lgl_context *c, lgl_client_array *a, GLuint *buffer, GLint size, GLint min_size, GLint max_size,
                     GLenum type, const GLenum *types, GLsizei stride, const void *ptr)
 {
-    /* In Mesa's order: the stride, then the format. */
-    GLenum err = stride < 0 ? GL_INVALID_VALUE : format_error(size, min_size, max_size, type, types);
-    if (err == GL_NO_ERROR) {
+    /* In Mesa's order: the stride, then the format.  A negative stride is
+     * GL_INVALID_VALUE, yet Mesa 22.3.6 sets a pointer of a good format
+     * all the same (the stride check's answer is not looked at): so does
+     * litgl, and the backend, which takes the call, raises the error. */
+    GLenum format = format_error(size, min_size, max_size, type, types);
+    GLenum err = stride < 0 ? GL_INVALID_VALUE : format;
+    if (format == GL_NO_ERROR) {
         a->bgra = size == GL_BGRA;
         a->size = a->bgra ? 4 : size;
         a->type = type;
@@ -58,7 +62,7 @@ static bool pointer(lgl_context *c, lgl_client_array *a, GLuint *buffer, GLint s
         a->ptr = ptr;
         *buffer = c->st.buffer_binding.array;
     }
-    return lgl_api_settle(c, err);
+    return format == GL_NO_ERROR || lgl_api_settle(c, err);
 }
 
 void lgl_h_glVertexPointer(GLint size, GLenum type, GLsizei stride, const void *ptr)

@@ -194,7 +194,34 @@ static void give_back_immediate(lgl_context *c, binder *b)
     c->imm_lent.active = false;
 }
 
-void lgl_emit_lit(lgl_context *c, const lgl_emit_call *e)
+/* Whether some array of the program's has a negative stride.  Mesa takes
+ * such a pointer and raises GL_INVALID_VALUE, again each time litgl hands
+ * it back after a draw: an error that is not the program's then. */
+static bool backwards_arrays(const lgl_state *s)
+{
+    bool any = s->vertex_array.stride < 0 || s->normal_array.stride < 0 || s->color_array.stride < 0 ||
+               s->secondary_array.stride < 0 || s->fog_coord_pointer.stride < 0 || s->edge_flag_pointer.stride < 0;
+    for (int u = 0; u < LGL_MAX_TEXTURE_UNITS; u++)
+        any = any || s->texcoord_array[u].stride < 0;
+    return any;
+}
+
+/* Around a hand-back with such arrays: the backend's pending error is kept
+ * (as litgl's, so it stays the first) and what the hand-back raised is
+ * dropped. */
+static GLenum quiet_begin(lgl_context *c, bool quiet) { return quiet ? c->gl.GetError() : GL_NO_ERROR; }
+
+static void quiet_end(lgl_context *c, bool quiet, GLenum pending)
+{
+    if (!quiet)
+        return;
+    while (c->gl.GetError() != GL_NO_ERROR) {
+    }
+    if (pending != GL_NO_ERROR)
+        lgl_state_error(&c->st, pending);
+}
+
+static void emit_lit(lgl_context *c, const lgl_emit_call *e)
 {
     const lgl_gl_table *gl = &c->gl;
     const lgl_state *s = &c->st;
@@ -254,7 +281,15 @@ void lgl_emit_lit(lgl_context *c, const lgl_emit_call *e)
         lgl_vao_emit_end(c);
 }
 
-void lgl_backend_return_arrays(lgl_context *c)
+void lgl_emit_lit(lgl_context *c, const lgl_emit_call *e)
+{
+    bool quiet = backwards_arrays(&c->st);
+    GLenum pending = quiet_begin(c, quiet);
+    emit_lit(c, e);
+    quiet_end(c, quiet, pending);
+}
+
+static void return_arrays(lgl_context *c)
 {
     const lgl_gl_table *gl = &c->gl;
     const lgl_state *s = &c->st;
@@ -268,6 +303,14 @@ void lgl_backend_return_arrays(lgl_context *c)
     bind_to(&b, s->buffer_binding.array);
     if (s->array_lock.locked)
         gl->LockArraysEXT(s->array_lock.first, s->array_lock.count);
+}
+
+void lgl_backend_return_arrays(lgl_context *c)
+{
+    bool quiet = backwards_arrays(&c->st);
+    GLenum pending = quiet_begin(c, quiet);
+    return_arrays(c);
+    quiet_end(c, quiet, pending);
 }
 
 void lgl_backend_sync_bypass(lgl_context *c, bool bypass)

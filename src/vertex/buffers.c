@@ -288,7 +288,9 @@ static bool source_in(lgl_context *c, const lgl_client_array *a, GLuint name, si
         return true;
     if (!name)
         return a->ptr != NULL;
-    if (elem == 0 || (count - 1) > (SIZE_MAX - elem) / (stride ? stride : 1))
+    /* read backwards from a buffer: Mesa alone crashes drawing such an
+     * array, litgl reads none of it */
+    if (a->stride < 0 || elem == 0 || (count - 1) > (SIZE_MAX - elem) / (stride ? stride : 1))
         return false;
     const unsigned char *p = buffer_bytes(c, name, (uintptr_t)a->ptr, (count - 1) * stride + elem);
     out->ptr = p;

@@ -172,14 +172,22 @@ static size_t gather_float_sse(const unsigned char *base, size_t stride, size_t 
 }
 #endif
 
+/* Element i of an array at base, stride bytes apart.  A stride may be
+ * negative (Mesa takes such a pointer, see api/arrays.c): unsigned
+ * address arithmetic, which wraps as the address does. */
+static const unsigned char *element_at(const unsigned char *base, ptrdiff_t stride, size_t i)
+{
+    return (const unsigned char *)((uintptr_t)base + (uintptr_t)((ptrdiff_t)i * stride));
+}
+
 /* Packed and GL_BGRA elements, one at a time: four components decoded,
  * red and blue swapped back for GL_BGRA. */
-static void gather_reordered(const lgl_client_array *a, const unsigned char *base, size_t stride, size_t count,
+static void gather_reordered(const lgl_client_array *a, const unsigned char *base, ptrdiff_t stride, size_t count,
                              int have, bool normalized, float *const dst[])
 {
     size_t tsize = lgl_type_size(a->type);
     for (size_t i = 0; i < count; i++) {
-        const unsigned char *e = base + i * stride;
+        const unsigned char *e = element_at(base, stride, i);
         float v[4];
         if (packed_type(a->type))
             read_packed(e, a->type, normalized, v);
@@ -200,26 +208,26 @@ void lgl_gather(const lgl_client_array *a, size_t first, size_t count, int ncomp
                 bool normalized, float *const dst[])
 {
     size_t tsize = lgl_type_size(a->type);
-    size_t stride = a->stride ? (size_t)a->stride : lgl_element_size(a);
+    ptrdiff_t stride = a->stride ? (ptrdiff_t)a->stride : (ptrdiff_t)lgl_element_size(a);
     int have = a->size < ncomp ? a->size : ncomp;
-    const unsigned char *base = (const unsigned char *)a->ptr + first * stride;
+    const unsigned char *base = element_at((const unsigned char *)a->ptr, stride, first);
     if (packed_type(a->type) || a->bgra) {
         gather_reordered(a, base, stride, count, have, normalized, dst);
     } else if (a->type == GL_FLOAT && tsize) {
         size_t i = 0;
 #ifdef __SSE2__
         /* the last vertex of the whole array may end after 4 * size bytes */
-        if (have == a->size || stride >= 16)
-            i = gather_float_sse(base, stride, count, have, dst);
+        if (stride > 0 && (have == a->size || stride >= 16))
+            i = gather_float_sse(base, (size_t)stride, count, have, dst);
 #endif
         for (; i < count; i++) {
-            const unsigned char *e = base + i * stride;
+            const unsigned char *e = element_at(base, stride, i);
             for (int k = 0; k < have; k++)
                 memcpy(&dst[k][i], e + 4 * (size_t)k, 4);
         }
     } else {
         for (size_t i = 0; i < count; i++) {
-            const unsigned char *e = base + i * stride;
+            const unsigned char *e = element_at(base, stride, i);
             for (int k = 0; k < have; k++)
                 dst[k][i] = read_component(e + tsize * (size_t)k, a->type, normalized);
         }

@@ -36,7 +36,8 @@ static void read_element(const lgl_client_array *a, unsigned i, int n, bool norm
     size_t elem = lgl_element_size(&at);
     size_t stride = a->stride ? (size_t)a->stride : elem;
     uint32_t off = (uint32_t)((uint64_t)i * stride);
-    if ((uint64_t)off + elem > UINT32_MAX) {
+    /* a negative stride (Mesa alone crashes drawing it) reads as zeros */
+    if ((uint64_t)off + elem > UINT32_MAX || a->stride < 0) {
         static const float defaults[4] = {0, 0, 0, 1};
         memcpy(out, defaults, sizeof defaults);
         for (int k = 0; k < n && k < a->size; k++)

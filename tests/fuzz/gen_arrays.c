@@ -123,11 +123,14 @@ void fz_gen_pointer(fz_gen *g, int kind, bool tame)
         c->i[3] = -4;
         bad_stride = true;
     }
-    /* An invalid size, type or stride leaves the pointer as it was. */
-    bool valid = !bad_stride && (size == GL_BGRA ? kind == FZ_A_COLOR || kind == FZ_A_SECCOLOR : size >= 1 && size <= 4) &&
+    /* An invalid size or type leaves the pointer as it was.  A negative
+     * stride is an error too, yet Mesa 22.3.6 sets a pointer of a good
+     * format (litgl as well): read backwards from the start of the array,
+     * before it, and Mesa's draws crash on it, so nothing draws from it. */
+    bool valid = (size == GL_BGRA ? kind == FZ_A_COLOR || kind == FZ_A_SECCOLOR : size >= 1 && size <= 4) &&
                  (!packed || size == 4 || size == GL_BGRA);
     if (valid) {
-        g->cl.dangling[slot] = false;
+        g->cl.dangling[slot] = bad_stride;
         g->cl.source[slot] = c->i[4] ? ab : 0;
     }
 }
