@@ -327,6 +327,13 @@ void lgl_h_glCallList(GLuint list)
         c->gl.CallList(list);
         return;
     }
+    /* The program's glCallList(0) is GL_INVALID_VALUE in Mesa 22.3.6 (in
+     * glBegin and GL_COMPILE_AND_EXECUTE too); a list's own call of list
+     * 0, and glCallLists naming 0, do nothing. */
+    if (list == 0 && c->dl.depth == 0) {
+        lgl_state_error(&c->st, GL_INVALID_VALUE);
+        return;
+    }
     call_list(c, list);
 }
 

@@ -275,6 +275,37 @@ static void list_base_bits(void)
     get_error();
 }
 
+/* fuzz-run seed 400009: the program's glCallList(0) is GL_INVALID_VALUE,
+ * executed or in a GL_COMPILE_AND_EXECUTE list or between glBegin and
+ * glEnd; compiled it raises nothing, nor when the list holding it runs,
+ * nor glCallLists naming list 0. */
+static void call_list_zero(void)
+{
+    glCallList(0);
+    get_error();
+    glListBase(3);
+    glCallList(0);
+    get_error();
+    glListBase(0);
+    GLuint zero = 0;
+    glCallLists(1, GL_UNSIGNED_INT, &zero);
+    get_error();
+    glNewList(1, GL_COMPILE);
+    glCallList(0);
+    glEndList();
+    get_error();
+    glCallList(1);
+    get_error();
+    glNewList(2, GL_COMPILE_AND_EXECUTE);
+    glCallList(0);
+    glEndList();
+    get_error();
+    glBegin(GL_POINTS);
+    glCallList(0);
+    glEnd();
+    get_error();
+}
+
 int main(void)
 {
     static const GLenum none[] = {GL_NO_ERROR};
@@ -302,5 +333,8 @@ int main(void)
     check("litgl-error-first", litgl_error_first, litgl_first, 4);
     static const GLenum in_begin[] = {GL_NO_ERROR, GL_NO_ERROR, GL_INVALID_OPERATION, GL_NO_ERROR};
     check("get-error-in-begin", get_error_in_begin, in_begin, 4);
+    static const GLenum zero[] = {GL_INVALID_VALUE, GL_INVALID_VALUE, GL_NO_ERROR, GL_NO_ERROR,
+                                  GL_NO_ERROR,      GL_INVALID_VALUE, GL_INVALID_VALUE};
+    check("call-list-zero", call_list_zero, zero, 7);
     return failures ? 1 : 0;
 }
