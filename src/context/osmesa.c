@@ -88,11 +88,29 @@ GLAPI GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext ctx, void *buffer, GL
     return ok;
 }
 
+/* Mesa 22.3.6 crashes destroying its current context while vertices of
+ * a glBegin/glEnd wait in its vertex store.  litgl draws through the
+ * backend's glBegin/glEnd where a program's own commands would not leave
+ * vertices waiting there (a display list's blocks), and it frees the
+ * arrays it lends the backend: so before the context goes, litgl gives
+ * its arrays back and flushes, if the context is current here. */
+static void settle_current(OSMesaContext ctx)
+{
+    lgl_context *c = lgl_cur();
+    if (c->winsys != LGL_WINSYS_OSMESA || c->key != (void *)ctx || !c->ready)
+        return;
+    lgl_arrays_settle(c);
+    if (c->gl.Flush)
+        c->gl.Flush();
+}
+
 GLAPI void GLAPIENTRY OSMesaDestroyContext(OSMesaContext ctx)
 {
     destroy_fn real = REAL(destroy_fn, real_destroy, "OSMesaDestroyContext");
-    if (!lgl_in_backend())
+    if (!lgl_in_backend()) {
+        settle_current(ctx);
         lgl_context_destroy_ws(LGL_WINSYS_OSMESA, ctx, true);
+    }
     if (real)
         real(ctx);
 }

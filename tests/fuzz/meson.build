@@ -45,3 +45,12 @@ fuzz_found_mesa = executable('fuzz-test-found-mesa', files('test_found.c'),
   dependencies: [osmesa_dep])
 test('fuzz-found', fuzz_found, suite: 'fuzz', timeout: 60)
 test('fuzz-found-mesa', fuzz_found_mesa, suite: 'fuzz', timeout: 60)
+
+# A context destroyed while current after drawing (litgl freed its lent
+# immediate arrays first: Mesa crashed); also on OSMesa alone.
+foreach v : [['', [litgl_dep, osmesa_dep], []], ['-mesa', [osmesa_dep], ['-DMESA_ALONE']]]
+  test('fuzz-destroy-current' + v[0],
+    executable('fuzz-test-destroy-current' + v[0], files('test_destroy_current.c'), dependencies: v[1],
+      c_args: v[2]),
+    suite: 'fuzz', timeout: 60)
+endforeach
