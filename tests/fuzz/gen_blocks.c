@@ -520,6 +520,14 @@ static void gen_draw_something(fz_gen *g)
 static void gen_feedback_block(fz_gen *g)
 {
     static const GLenum types[] = {GL_2D, GL_3D, GL_3D_COLOR, GL_3D_COLOR_TEXTURE, GL_4D_COLOR_TEXTURE};
+    if (g->maybe_list) {
+        /* Mesa 22.3.6 runs a GL_COMPILE_AND_EXECUTE list's glBegin/glEnd
+         * blocks at the next compiled command or glEndList, after any
+         * glRenderMode (not compiled) made between, litgl at glEnd
+         * (found/cae-deferred-block.c, open): none while compiling. */
+        fz_gen_single(g);
+        return;
+    }
     bool select = fz_chance(g, 40);
     fz_call *c = fz_push(g, select ? OP_SELECTBUFFER : OP_FEEDBACKBUFFER);
     int max = select ? FZ_SELECT_MAX : FZ_FEEDBACK_MAX;
