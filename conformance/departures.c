@@ -288,12 +288,18 @@ static int build(departure *d)
         "litgl hands the polygon to Mesa, so it inherits Mesa's answer",
         "test_immediate");
     x->api = 3;
+    NEW("byte-color-array-lit", "A lit GL_BYTE colour array (colour material, red 10 of 127)",
+        "GL 1.x-2.x: a signed byte c is (2c+1)/255, red 21/255, the lit colour here (no light, scene ambient 1); "
+        "Mesa's draw path takes c/127 (20 levels); an unlit array is Mesa's in litgl too",
+        "the fuzzer; test_byte_arrays");
+    x->api = 4;
 #undef NEW
     return n;
 }
 
 /* The API entries' answers: the error each GL raises (1, 2), or how many
- * values the feedback of a GL_LINE triangle with edge flags has (3). */
+ * values the feedback of a GL_LINE triangle with edge flags has (3), or
+ * the red level of a lit GL_BYTE colour array (4). */
 static int api_check(int api, bool mesa)
 {
     void *ctx = cf_context_open(16, 16);
@@ -302,7 +308,23 @@ static int api_check(int api, bool mesa)
     while (glGetError() != GL_NO_ERROR)
         ;
     int answer;
-    if (api == 3) {
+    if (api == 4) {
+        static const GLfloat quad[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+        static const GLbyte red[4][4] = {{10, 0, 0, 127}, {10, 0, 0, 127}, {10, 0, 0, 127}, {10, 0, 0, 127}};
+        static const GLfloat one[4] = {1, 1, 1, 1};
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glEnableClientState(GL_COLOR_ARRAY);
+        glVertexPointer(2, GL_FLOAT, 0, quad);
+        glColorPointer(4, GL_BYTE, 0, red);
+        glLightModelfv(GL_LIGHT_MODEL_AMBIENT, one);
+        glEnable(GL_COLOR_MATERIAL);
+        glEnable(GL_LIGHTING);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glDrawArrays(GL_QUADS, 0, 4);
+        GLubyte p[4];
+        glReadPixels(8, 8, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p);
+        answer = p[0];
+    } else if (api == 3) {
         static GLfloat fb[256];
         glFeedbackBuffer(256, GL_3D_COLOR, fb);
         glRenderMode(GL_FEEDBACK);
@@ -331,8 +353,8 @@ static int api_check(int api, bool mesa)
 
 static const char *api_text(int api, int answer, char *buf, size_t len)
 {
-    if (api == 3) {
-        snprintf(buf, len, "%d feedback values", answer);
+    if (api == 3 || api == 4) {
+        snprintf(buf, len, api == 3 ? "%d feedback values" : "red %d of 255", answer);
         return buf;
     }
     switch ((GLenum)answer) {
@@ -344,7 +366,7 @@ static const char *api_text(int api, int answer, char *buf, size_t len)
     }
 }
 
-static const char *api_repro[4] = {
+static const char *api_repro[5] = {
     NULL,
     "glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, NAN);\nprintf(\"0x%x\\n\", glGetError());\n",
     "glLightf(GL_LIGHT0, GL_POSITION, 1.0f);\nprintf(\"0x%x\\n\", glGetError());\n",
@@ -353,6 +375,14 @@ static const char *api_repro[4] = {
     "glBegin(GL_TRIANGLES);\nglNormal3f(0, 0, 1);\nglEdgeFlag(GL_TRUE);\nglVertex2f(-0.5f, -0.5f);\n"
     "glVertex2f(0.5f, -0.5f);\nglEdgeFlag(GL_FALSE);\nglVertex2f(0, 0.5f);\nglEnd();\n"
     "printf(\"%d\\n\", glRenderMode(GL_RENDER)); /* 30: two line tokens of two vertices */\n",
+    "static const GLfloat quad[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};\n"
+    "static const GLbyte red[4][4] = {{10, 0, 0, 127}, {10, 0, 0, 127}, {10, 0, 0, 127}, {10, 0, 0, 127}};\n"
+    "static const GLfloat one[4] = {1, 1, 1, 1};\nglEnableClientState(GL_VERTEX_ARRAY);\n"
+    "glEnableClientState(GL_COLOR_ARRAY);\nglVertexPointer(2, GL_FLOAT, 0, quad);\n"
+    "glColorPointer(4, GL_BYTE, 0, red);\nglLightModelfv(GL_LIGHT_MODEL_AMBIENT, one);\n"
+    "glEnable(GL_COLOR_MATERIAL);\nglEnable(GL_LIGHTING);\nglDrawArrays(GL_QUADS, 0, 4);\n"
+    "GLubyte p[4];\nglReadPixels(8, 8, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p);\n"
+    "printf(\"%d\\n\", p[0]); /* GL 1.x: 21 = 255 * (2 * 10 + 1) / 255; c/127: 20 */\n",
 };
 
 static void color_json(const char *key, const double c[4])
@@ -398,8 +428,9 @@ static void run_one(const departure *d)
          * litgl gives Mesa's answer on purpose for all three: the edge
          * flags are Mesa's rasterization, the two calls Mesa accepts are
          * accepted by litgl too (README, leniency: litgl never rejects a
-         * call its backend accepts), so each is "inherited". */
-        static const int want[4] = {0, GL_INVALID_VALUE, GL_INVALID_ENUM, 2 * (1 + 2 * 7)};
+         * call its backend accepts), so each is "inherited".  The fourth,
+         * a lit GL_BYTE colour array, litgl answers by GL's rule (21). */
+        static const int want[5] = {0, GL_INVALID_VALUE, GL_INVALID_ENUM, 2 * (1 + 2 * 7), 21};
         int m = api_check(d->api, true), l = api_check(d->api, false);
         char bt[32], bm[32], bl[32];
         printf(", \"renderer\": ");

@@ -29,7 +29,7 @@ test('env-precision-fast', test_env, args: ['fast', 'lit'], suite: 'gl', env: ['
 test('env-bypass', test_env, args: ['float', 'bypass'], suite: 'gl', env: ['LITGL_BYPASS=1'])
 
 # Hostile input (issue 13): sparse index ranges, lists, conversions, evaluators.
-foreach t : ['sparse', 'hostile', 'imm_pieces', 'blindspots', 'frustum', 'array_types', 'buffer_leak', 'negative_stride']
+foreach t : ['sparse', 'hostile', 'imm_pieces', 'blindspots', 'frustum', 'array_types', 'buffer_leak', 'negative_stride', 'byte_arrays']
   test(t, executable('test_' + t, 'test_' + t + '.c', link_with: gl_harness, dependencies: gl_test_deps),
     suite: 'gl', timeout: 300)
 endforeach
