@@ -27,6 +27,7 @@ GLenum lgl_attrib_push(lgl_attrib_stacks *a, const lgl_state *s, GLbitfield mask
     l->active_texture = s->active_texture;
     memcpy(l->texgen, s->texgen, sizeof l->texgen);
     l->list_base = list_base;
+    memcpy(l->color_indexes, s->color_indexes, sizeof l->color_indexes);
     return GL_NO_ERROR;
 }
 
@@ -42,6 +43,7 @@ static void restore_lighting(lgl_state *s, const lgl_attrib_level *l)
     s->color_material = l->color_material;
     s->cm_face = l->cm_face;
     s->cm_mode = l->cm_mode;
+    memcpy(s->color_indexes, l->color_indexes, sizeof s->color_indexes);
 }
 
 static void restore_enables(lgl_state *s, const lgl_attrib_level *l)

@@ -18,6 +18,7 @@ typedef struct lgl_attrib_level {
     int active_texture;
     unsigned texgen[LGL_MAX_TEXTURE_UNITS];
     GLuint list_base;
+    double color_indexes[2][3];
 } lgl_attrib_level;
 
 /* GL_CLIENT_VERTEX_ARRAY_BIT as GL 1.5's table 6.8 has it: the arrays,

@@ -172,8 +172,14 @@ GLenum lgl_state_material(lgl_state *s, GLenum face, GLenum pname, const double 
         return GL_INVALID_ENUM;
     if (pname == GL_SHININESS && !within(p[0], 0.0, 128.0))
         return GL_INVALID_VALUE;
-    if (pname == GL_COLOR_INDEXES)
-        return GL_NO_ERROR; /* colour-index lighting: accepted, no effect in RGBA */
+    if (pname == GL_COLOR_INDEXES) {
+        /* colour-index lighting: no effect in RGBA, but kept and answered
+         * as Mesa 22.3.6 does (fuzz seed 9) */
+        for (int f = 0; f < 2; f++)
+            if (faces & (1 << f))
+                memcpy(s->color_indexes[f], p, sizeof s->color_indexes[f]);
+        return GL_NO_ERROR;
+    }
     unsigned params = material_params(pname);
     /* As Mesa does: while colour material is on, the parameters it tracks
      * belong to the current colour and glMaterial leaves them alone. */
@@ -263,7 +269,7 @@ GLenum lgl_state_get_material(const lgl_state *s, GLenum face, GLenum pname, dou
     case GL_SPECULAR: copy4(out, m->specular); *n = 4; break;
     case GL_EMISSION: copy4(out, m->emission); *n = 4; break;
     case GL_SHININESS: out[0] = m->shininess; *n = 1; break;
-    case GL_COLOR_INDEXES: out[0] = 0; out[1] = 1; out[2] = 1; *n = 3; break;
+    case GL_COLOR_INDEXES: memcpy(out, s->color_indexes[face == GL_BACK], 3 * sizeof *out); *n = 3; break;
     default:
         return GL_INVALID_ENUM;
     }

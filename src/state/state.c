@@ -31,6 +31,10 @@ bool lgl_state_init(lgl_state *s, const lgl_limits *limits)
     s->limits.max_texture_image_units = at_least(s->limits.max_texture_image_units, s->limits.max_texture_coords);
 
     lgl_env_defaults(&s->env);
+    for (int f = 0; f < 2; f++) {
+        s->color_indexes[f][0] = 0;
+        s->color_indexes[f][1] = s->color_indexes[f][2] = 1;
+    }
     s->cm_face = GL_FRONT_AND_BACK;
     s->cm_mode = GL_AMBIENT_AND_DIFFUSE;
     s->env.cm_faces = LGL_FACE_BOTH;

@@ -71,6 +71,7 @@ typedef struct lgl_state {
     GLenum (*backend_error)(void);
     lgl_limits limits;
     unsigned texgen[LGL_MAX_TEXTURE_UNITS]; /* GL_TEXTURE_GEN_S..Q enables, bits 0..3 */
+    double color_indexes[2][3]; /* glMaterial GL_COLOR_INDEXES, front and back: kept, unused in RGBA */
 
     /* glLockArraysEXT (src/api/arrays.c): litgl's emitter unlocks the
      * backend's arrays around the pointers it changes. */

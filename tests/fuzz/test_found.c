@@ -306,6 +306,45 @@ static void call_list_zero(void)
     get_error();
 }
 
+/* fuzz-run seed 9: glMaterial(GL_COLOR_INDEXES) is kept per face and
+ * answered (Mesa 22.3.6; litgl answered the defaults 0, 1, 1), also when
+ * set between glBegin and glEnd and across glPushAttrib/glPopAttrib. */
+static GLfloat indexes[4][2][3];
+
+static void color_indexes(void)
+{
+    static const GLfloat a[3] = {0.5f, 0.25f, 0.125f}, b[3] = {3, 4, 5};
+    glMaterialfv(GL_FRONT_AND_BACK, GL_COLOR_INDEXES, a);
+    glMaterialfv(GL_BACK, GL_COLOR_INDEXES, b);
+    glGetMaterialfv(GL_FRONT, GL_COLOR_INDEXES, indexes[0][0]);
+    glGetMaterialfv(GL_BACK, GL_COLOR_INDEXES, indexes[0][1]);
+    glPushAttrib(GL_LIGHTING_BIT);
+    glBegin(GL_POINTS);
+    glMaterialfv(GL_FRONT, GL_COLOR_INDEXES, b);
+    glVertex2f(0, 0);
+    glEnd();
+    glGetMaterialfv(GL_FRONT, GL_COLOR_INDEXES, indexes[1][0]);
+    glGetMaterialfv(GL_BACK, GL_COLOR_INDEXES, indexes[1][1]);
+    glPopAttrib();
+    glGetMaterialfv(GL_FRONT, GL_COLOR_INDEXES, indexes[2][0]);
+    glGetMaterialfv(GL_BACK, GL_COLOR_INDEXES, indexes[2][1]);
+    get_error();
+}
+
+static void check_color_indexes(void)
+{
+    static const GLenum none[] = {GL_NO_ERROR};
+    check("color-indexes", color_indexes, none, 1);
+    static const GLfloat want[3][2][3] = {{{0.5f, 0.25f, 0.125f}, {3, 4, 5}},
+                                          {{3, 4, 5}, {3, 4, 5}},
+                                          {{0.5f, 0.25f, 0.125f}, {3, 4, 5}}};
+    if (memcmp(indexes, want, sizeof want) != 0) {
+        failures++;
+        fprintf(stderr, "FAIL color-indexes: front %g %g %g back %g %g %g after the first set\n", indexes[0][0][0],
+                indexes[0][0][1], indexes[0][0][2], indexes[0][1][0], indexes[0][1][1], indexes[0][1][2]);
+    }
+}
+
 int main(void)
 {
     static const GLenum none[] = {GL_NO_ERROR};
@@ -336,5 +375,6 @@ int main(void)
     static const GLenum zero[] = {GL_INVALID_VALUE, GL_INVALID_VALUE, GL_NO_ERROR, GL_NO_ERROR,
                                   GL_NO_ERROR,      GL_INVALID_VALUE, GL_INVALID_VALUE};
     check("call-list-zero", call_list_zero, zero, 7);
+    check_color_indexes();
     return failures ? 1 : 0;
 }
