@@ -275,6 +275,76 @@ static void list_base_bits(void)
     get_error();
 }
 
+/* fuzz-run seed 400009: the program's glCallList(0) is GL_INVALID_VALUE,
+ * executed or in a GL_COMPILE_AND_EXECUTE list or between glBegin and
+ * glEnd; compiled it raises nothing, nor when the list holding it runs,
+ * nor glCallLists naming list 0. */
+static void call_list_zero(void)
+{
+    glCallList(0);
+    get_error();
+    glListBase(3);
+    glCallList(0);
+    get_error();
+    glListBase(0);
+    GLuint zero = 0;
+    glCallLists(1, GL_UNSIGNED_INT, &zero);
+    get_error();
+    glNewList(1, GL_COMPILE);
+    glCallList(0);
+    glEndList();
+    get_error();
+    glCallList(1);
+    get_error();
+    glNewList(2, GL_COMPILE_AND_EXECUTE);
+    glCallList(0);
+    glEndList();
+    get_error();
+    glBegin(GL_POINTS);
+    glCallList(0);
+    glEnd();
+    get_error();
+}
+
+/* fuzz-run seed 9: glMaterial(GL_COLOR_INDEXES) is kept per face and
+ * answered (Mesa 22.3.6; litgl answered the defaults 0, 1, 1), also when
+ * set between glBegin and glEnd and across glPushAttrib/glPopAttrib. */
+static GLfloat indexes[4][2][3];
+
+static void color_indexes(void)
+{
+    static const GLfloat a[3] = {0.5f, 0.25f, 0.125f}, b[3] = {3, 4, 5};
+    glMaterialfv(GL_FRONT_AND_BACK, GL_COLOR_INDEXES, a);
+    glMaterialfv(GL_BACK, GL_COLOR_INDEXES, b);
+    glGetMaterialfv(GL_FRONT, GL_COLOR_INDEXES, indexes[0][0]);
+    glGetMaterialfv(GL_BACK, GL_COLOR_INDEXES, indexes[0][1]);
+    glPushAttrib(GL_LIGHTING_BIT);
+    glBegin(GL_POINTS);
+    glMaterialfv(GL_FRONT, GL_COLOR_INDEXES, b);
+    glVertex2f(0, 0);
+    glEnd();
+    glGetMaterialfv(GL_FRONT, GL_COLOR_INDEXES, indexes[1][0]);
+    glGetMaterialfv(GL_BACK, GL_COLOR_INDEXES, indexes[1][1]);
+    glPopAttrib();
+    glGetMaterialfv(GL_FRONT, GL_COLOR_INDEXES, indexes[2][0]);
+    glGetMaterialfv(GL_BACK, GL_COLOR_INDEXES, indexes[2][1]);
+    get_error();
+}
+
+static void check_color_indexes(void)
+{
+    static const GLenum none[] = {GL_NO_ERROR};
+    check("color-indexes", color_indexes, none, 1);
+    static const GLfloat want[3][2][3] = {{{0.5f, 0.25f, 0.125f}, {3, 4, 5}},
+                                          {{3, 4, 5}, {3, 4, 5}},
+                                          {{0.5f, 0.25f, 0.125f}, {3, 4, 5}}};
+    if (memcmp(indexes, want, sizeof want) != 0) {
+        failures++;
+        fprintf(stderr, "FAIL color-indexes: front %g %g %g back %g %g %g after the first set\n", indexes[0][0][0],
+                indexes[0][0][1], indexes[0][0][2], indexes[0][1][0], indexes[0][1][1], indexes[0][1][2]);
+    }
+}
+
 int main(void)
 {
     static const GLenum none[] = {GL_NO_ERROR};
@@ -302,5 +372,9 @@ int main(void)
     check("litgl-error-first", litgl_error_first, litgl_first, 4);
     static const GLenum in_begin[] = {GL_NO_ERROR, GL_NO_ERROR, GL_INVALID_OPERATION, GL_NO_ERROR};
     check("get-error-in-begin", get_error_in_begin, in_begin, 4);
+    static const GLenum zero[] = {GL_INVALID_VALUE, GL_INVALID_VALUE, GL_NO_ERROR, GL_NO_ERROR,
+                                  GL_NO_ERROR,      GL_INVALID_VALUE, GL_INVALID_VALUE};
+    check("call-list-zero", call_list_zero, zero, 7);
+    check_color_indexes();
     return failures ? 1 : 0;
 }
