@@ -146,15 +146,17 @@ bool lgl_generic0_take(lgl_context *c)
         lgl_state_error(&c->st, pending);
     if (!on)
         return true;
-    /* litgl reads positions as unnormalized numbers: other forms of
-     * generic attribute 0 go to the backend as they are, unlit. */
-    if (integer || (normalized && type != GL_FLOAT && type != GL_DOUBLE) || size < 2)
+    /* Pure integers (glVertexAttribIPointer) are no position without a
+     * program: Mesa draws nothing from them, and neither does litgl.  A
+     * normalized integer array is read as Mesa's glArrayElement reads it:
+     * GL 2.1's (2c + 1) / (2^b - 1), what litgl's normalized reads give. */
+    if (integer || size < 2)
         return false;
     lgl_state *s = &c->st;
     c->generic0 = (struct lgl_generic0_swap){.active = true, .array = s->vertex_array,
                                              .buffer = s->buffer_binding.vertex};
     s->vertex_array = (lgl_client_array){.enabled = true, .size = size, .type = (GLenum)type, .stride = stride,
-                                         .ptr = ptr};
+                                         .ptr = ptr, .normalized = normalized != 0};
     s->buffer_binding.vertex = (GLuint)buffer;
     return true;
 }

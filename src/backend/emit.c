@@ -194,12 +194,29 @@ static void give_back_immediate(lgl_context *c, binder *b)
     c->imm_lent.active = false;
 }
 
+/* With generic attribute 0's array enabled, the backend's compatibility
+ * context takes positions from it in place of the vertex array: litgl's
+ * own positions (immediate mode, compacted draws) need it off for the
+ * draw.  True when it was on. */
+static bool generic0_off(const lgl_context *c, const lgl_emit_call *e)
+{
+    const lgl_gl_table *gl = &c->gl;
+    if (!e->imm || !c->generic0_seen || !gl->GetVertexAttribiv || !gl->DisableVertexAttribArray)
+        return false;
+    GLint on = 0;
+    gl->GetVertexAttribiv(0, GL_VERTEX_ATTRIB_ARRAY_ENABLED, &on);
+    if (on)
+        gl->DisableVertexAttribArray(0);
+    return on != 0;
+}
+
 void lgl_emit_lit(lgl_context *c, const lgl_emit_call *e)
 {
     const lgl_gl_table *gl = &c->gl;
     const lgl_state *s = &c->st;
     bool separate = e->front_sec != NULL;
     bool on_object0 = lgl_vao_emit_begin(c); /* litgl's client arrays need object 0 */
+    bool generic0 = generic0_off(c, e);
 
     /* Locked arrays may be cached by the backend: litgl's pointer changes
      * must not happen under the lock. */
@@ -250,6 +267,8 @@ void lgl_emit_lit(lgl_context *c, const lgl_emit_call *e)
         gl->BindBuffer(GL_ELEMENT_ARRAY_BUFFER, s->buffer_binding.element);
     if (s->array_lock.locked)
         gl->LockArraysEXT(s->array_lock.first, s->array_lock.count);
+    if (generic0)
+        gl->EnableVertexAttribArray(0);
     if (on_object0)
         lgl_vao_emit_end(c);
 }

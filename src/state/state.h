@@ -33,6 +33,10 @@ typedef struct lgl_client_array {
     GLsizei stride; /* as given (0 = tightly packed) */
     const void *ptr;
     bool bgra; /* size GL_BGRA: components stored blue, green, red, alpha */
+    /* Integer components read normalized whatever the reader asks: generic
+     * attribute 0 given with normalized GL_TRUE standing in for the
+     * vertex array (api/draw_indexed.c). */
+    bool normalized;
 } lgl_client_array;
 
 typedef struct lgl_limits {

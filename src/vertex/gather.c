@@ -201,6 +201,7 @@ void lgl_gather(const lgl_client_array *a, size_t first, size_t count, int ncomp
 {
     size_t tsize = lgl_type_size(a->type);
     size_t stride = a->stride ? (size_t)a->stride : lgl_element_size(a);
+    normalized |= a->normalized;
     int have = a->size < ncomp ? a->size : ncomp;
     const unsigned char *base = (const unsigned char *)a->ptr + first * stride;
     if (packed_type(a->type) || a->bgra) {

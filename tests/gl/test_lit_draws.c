@@ -10,6 +10,8 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include <math.h>
+
 #include "dlist_compare.h"
 
 #define PROC(type, name) type name##_ = (type)(void *)OSMesaGetProcAddress(#name)
@@ -145,6 +147,99 @@ static void s_generic_zero(dc_result *r)
     dc_error(r, "error");
 }
 
+/* Generic attribute 0 of a normalized integer type (glVertexAttribPointer
+ * with normalized GL_TRUE): Mesa lights it as any other position.  A
+ * positional light makes the lit colour depend on where each vertex is;
+ * feedback of one glArrayElement point shows the value litgl read. */
+static const GLenum norm_types[] = {GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT,
+                                    GL_INT, GL_UNSIGNED_INT, GL_INT_2_10_10_10_REV};
+
+/* verts as type, normalized: unsigned types take [0, 1] (the upper right
+ * quarter of the view); three components, or four packed in 32 bits. */
+static void norm_array(GLenum type, void *out)
+{
+    bool uns = type == GL_UNSIGNED_BYTE || type == GL_UNSIGNED_SHORT || type == GL_UNSIGNED_INT;
+    double max = type == GL_BYTE ? 127 : type == GL_UNSIGNED_BYTE ? 255 : type == GL_SHORT ? 32767
+               : type == GL_UNSIGNED_SHORT ? 65535 : type == GL_INT ? 2147483647.0
+               : type == GL_UNSIGNED_INT ? 4294967295.0 : 511;
+    for (int i = 0; i < 12; i++)
+        for (int k = 0; k < 3; k++) {
+            double v = uns ? (verts[i][k] + 1) / 2 : verts[i][k];
+            double q = v * max + (v < 0 ? -0.5 : 0.5);
+            int n = i * 3 + k;
+            switch (type) {
+            case GL_BYTE: ((GLbyte *)out)[n] = (GLbyte)q; break;
+            case GL_UNSIGNED_BYTE: ((GLubyte *)out)[n] = (GLubyte)q; break;
+            case GL_SHORT: ((GLshort *)out)[n] = (GLshort)q; break;
+            case GL_UNSIGNED_SHORT: ((GLushort *)out)[n] = (GLushort)q; break;
+            case GL_INT: ((GLint *)out)[n] = (GLint)q; break;
+            case GL_UNSIGNED_INT: ((GLuint *)out)[n] = (GLuint)q; break;
+            default: ((GLuint *)out)[i] = (k ? ((GLuint *)out)[i] : 1u << 30) | (((GLuint)(GLint)q & 0x3ffu) << (10 * k));
+            }
+        }
+}
+
+/* Every other pixel of every other row: seven types' images fit. */
+static void half_image(dc_result *r, const char *what)
+{
+    for (int y = 0; y < DC_H; y += 2)
+        for (int x = 0; x < DC_W; x += 2)
+            dc_pixel(r, what, x, y);
+}
+
+static void s_generic_zero_normalized(dc_result *r)
+{
+    long long lit, fwd;
+    static GLuint data[12 * 3];
+    for (size_t t = 0; t < sizeof norm_types / sizeof norm_types[0]; t++) {
+        GLenum type = norm_types[t];
+        t_lit_ortho(false);
+        const GLfloat local[4] = {0.2f, -0.3f, 0.6f, 1};
+        glLightfv(GL_LIGHT0, GL_POSITION, local);
+        glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE);
+        arrays(false);
+        norm_array(type, data);
+        glVertexAttribPointer(0, type == GL_INT_2_10_10_10_REV ? 4 : 3, type, GL_TRUE, 0, data);
+        glEnableVertexAttribArray(0);
+        stats_begin(&lit, &fwd);
+        glDrawArrays(GL_TRIANGLE_STRIP, 4, 4);
+        static const GLuint idx[4] = {8, 9, 10, 11};
+        glDrawElements(GL_TRIANGLE_STRIP, 4, GL_UNSIGNED_INT, idx);
+        draws_since(r, bypassed(), &lit, &fwd);
+        half_image(r, "glDrawArrays, glDrawElements, normalized generic attribute 0");
+        glClear(GL_COLOR_BUFFER_BIT);
+        glBegin(GL_TRIANGLE_STRIP);
+        for (int i = 4; i < 8; i++)
+            glArrayElement(i);
+        glEnd();
+        /* glVertex's own positions, with the array enabled all the same */
+        glDisableClientState(GL_NORMAL_ARRAY);
+        glBegin(GL_TRIANGLE_STRIP);
+        for (int i = 8; i < 12; i++) {
+            glNormal3fv(normals[i]);
+            glVertex3fv(verts[i]);
+        }
+        glEnd();
+        glEnableClientState(GL_NORMAL_ARRAY);
+        half_image(r, "glArrayElement and glVertex, normalized generic attribute 0");
+        GLfloat fb[64];
+        glFeedbackBuffer(64, GL_3D, fb);
+        glRenderMode(GL_FEEDBACK);
+        glBegin(GL_POINTS);
+        glArrayElement(5);
+        glEnd();
+        GLint n = glRenderMode(GL_RENDER);
+        dc_put(r, "feedback values", n);
+        /* to 1/64 pixel: float rounding apart, (2c + 1) / 255 and c / 127
+         * are told apart */
+        for (int i = 0; i < n && i < 4; i++)
+            dc_put(r, "feedback point (1/64)", floor(fb[i] * 64 + 0.5));
+        glDisableVertexAttribArray(0);
+        glDisableClientState(GL_NORMAL_ARRAY);
+        dc_error(r, "error");
+    }
+}
+
 int main(int argc, char **argv)
 {
     dc_only = argc > 1 ? argv[1] : NULL;
@@ -152,5 +247,6 @@ int main(int argc, char **argv)
     bad += dc_compare("primitive restart", s_restart);
     bad += dc_compare("base vertex", s_base_vertex);
     bad += dc_compare("generic attribute 0", s_generic_zero);
+    bad += dc_compare("normalized generic attribute 0", s_generic_zero_normalized);
     return bad ? 1 : 0;
 }
