@@ -129,6 +129,15 @@ NOT_COMPILED = {
     "glMultiModeDrawArraysIBM", "glMultiModeDrawElementsIBM",
     # handled by litgl (src/api/vao.c), run at once as in Mesa
     "glBindVertexArray",
+    # client state of direct state access, handled by litgl (src/api/vao.c,
+    # attrib.c), run at once as in Mesa
+    "glVertexArrayVertexOffsetEXT", "glVertexArrayColorOffsetEXT", "glVertexArraySecondaryColorOffsetEXT",
+    "glVertexArrayTexCoordOffsetEXT", "glVertexArrayMultiTexCoordOffsetEXT", "glVertexArrayNormalOffsetEXT",
+    "glVertexArrayFogCoordOffsetEXT", "glVertexArrayEdgeFlagOffsetEXT", "glEnableVertexArrayEXT",
+    "glDisableVertexArrayEXT", "glVertexArrayElementBuffer", "glEnableVertexArrayAttrib",
+    "glEnableVertexArrayAttribEXT", "glEnableClientStateIndexedEXT", "glDisableClientStateIndexedEXT",
+    "glEnableClientStateiEXT", "glDisableClientStateiEXT", "glClientAttribDefaultEXT",
+    "glPushClientAttribDefaultEXT",
 }
 
 # Name prefixes of commands GL executes at once (object names, queries of

@@ -48,12 +48,29 @@ void lgl_h_glPushClientAttrib(GLbitfield mask)
         c->gl.PushClientAttrib(mask);
 }
 
+/* The vertex array object bound, and its arrays, are the backend's to
+ * put back (vao.c): litgl follows. */
 void lgl_h_glPopClientAttrib(void)
 {
     lgl_context *c = lgl_cur();
     limits(c);
-    if (lgl_api_settle(c, lgl_client_attrib_pop(&c->attrib, &c->st)))
+    lgl_vao_stash(c);
+    if (lgl_api_settle(c, lgl_client_attrib_pop(&c->attrib, &c->st))) {
         c->gl.PopClientAttrib();
+        lgl_vao_follow_backend(c);
+    }
+}
+
+/* EXT_direct_state_access: glPushClientAttrib, then GL's defaults. */
+void lgl_h_glPushClientAttribDefaultEXT(GLbitfield mask)
+{
+    lgl_context *c = lgl_cur();
+    limits(c);
+    if (!lgl_api_settle(c, lgl_client_attrib_push(&c->attrib, &c->st, mask)) || !c->gl.PushClientAttribDefaultEXT)
+        return;
+    lgl_vao_stash(c);
+    c->gl.PushClientAttribDefaultEXT(mask);
+    lgl_vao_follow_backend(c);
 }
 
 /* A GLSL program or an ARB vertex program replaces fixed-function

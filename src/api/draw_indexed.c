@@ -5,6 +5,7 @@
  * of client indices (a restart ends the primitive and begins another of
  * the same mode, OpenGL 3.1, 2.8.1: so do separate draws).  Also the
  * draws whose positions come from generic attribute array 0. */
+#include <stdint.h>
 #include <stdlib.h>
 
 #include "api.h"
@@ -121,6 +122,22 @@ void lgl_h_glEnableVertexAttribArray(GLuint index)
     LGL_FORWARD(c, EnableVertexAttribArray, index);
 }
 
+/* Attribute 0 read from a buffer through its vertex buffer binding
+ * (ARB_vertex_attrib_binding, or glVertexAttribPointer, which sets both):
+ * the binding's offset plus the attribute's relative offset, at the
+ * binding's stride, as Mesa's draws read it. */
+static void *bound_address(const lgl_gl_table *gl, GLint *stride)
+{
+    GLint binding = 0, relative = 0;
+    GLint64 offset = 0;
+    gl->GetVertexAttribiv(0, GL_VERTEX_ATTRIB_BINDING, &binding);
+    gl->GetVertexAttribiv(0, GL_VERTEX_ATTRIB_RELATIVE_OFFSET, &relative);
+    if (gl->GetInteger64i_v)
+        gl->GetInteger64i_v(GL_VERTEX_BINDING_OFFSET, (GLuint)binding, &offset);
+    gl->GetIntegeri_v(GL_VERTEX_BINDING_STRIDE, (GLuint)binding, stride);
+    return (void *)((uintptr_t)offset + (uintptr_t)relative);
+}
+
 bool lgl_generic0_take(lgl_context *c)
 {
     const lgl_gl_table *gl = &c->gl;
@@ -140,6 +157,8 @@ bool lgl_generic0_take(lgl_context *c)
     void *ptr = NULL;
     if (on)
         gl->GetVertexAttribPointerv(0, GL_VERTEX_ATTRIB_ARRAY_POINTER, &ptr);
+    if (on && buffer && gl->GetIntegeri_v)
+        ptr = bound_address(gl, &stride);
     while (gl->GetError() != GL_NO_ERROR) {
     }
     if (pending != GL_NO_ERROR)

@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include "api.h"
+#include "forward.h"
 
 /* One object's share of lgl_state. */
 typedef struct vao_arrays {
@@ -246,6 +247,215 @@ void lgl_vao_emit_end(lgl_context *c)
     load(c, zero ? &zero->arrays : &fresh);
     c->color_lent = false; /* object 0 has its own colour array back */
     c->gl.BindVertexArray(c->vaos->bound);
+}
+
+/* ---- commands that change an object's arrays in the backend without
+ * litgl's pointer calls (direct state access, glPopClientAttrib,
+ * EXT_direct_state_access's client defaults): the backend judges and
+ * applies them, and litgl reads the object's arrays back from it ---- */
+
+static GLint get_int(const lgl_gl_table *gl, GLenum pname)
+{
+    GLint v = 0;
+    gl->GetIntegerv(pname, &v);
+    return v;
+}
+
+static const void *get_pointer(const lgl_gl_table *gl, GLenum pname)
+{
+    void *p = NULL;
+    gl->GetPointerv(pname, &p);
+    return p;
+}
+
+/* One conventional array of the backend's bound object; the GLenums are
+ * its enable, size (0: none), type, stride, pointer and buffer queries. */
+static lgl_client_array read_array(const lgl_gl_table *gl, const GLenum q[6], GLint fixed_size, GLuint *buffer)
+{
+    lgl_client_array a = {.enabled = gl->IsEnabled(q[0]) != 0};
+    GLint size = q[1] ? get_int(gl, q[1]) : fixed_size;
+    a.bgra = size == GL_BGRA;
+    a.size = a.bgra ? 4 : size;
+    a.type = q[2] ? (GLenum)get_int(gl, q[2]) : GL_UNSIGNED_BYTE;
+    a.stride = get_int(gl, q[3]);
+    a.ptr = get_pointer(gl, q[4]);
+    *buffer = (GLuint)get_int(gl, q[5]);
+    return a;
+}
+
+#define ARRAY_QUERIES(P) {P, P##_SIZE, P##_TYPE, P##_STRIDE, P##_POINTER, P##_BUFFER_BINDING}
+
+static void read_bound(const lgl_context *c, vao_arrays *a)
+{
+    const lgl_gl_table *gl = &c->gl;
+    static const GLenum vq[6] = ARRAY_QUERIES(GL_VERTEX_ARRAY), cq[6] = ARRAY_QUERIES(GL_COLOR_ARRAY),
+                        sq[6] = ARRAY_QUERIES(GL_SECONDARY_COLOR_ARRAY),
+                        tq[6] = ARRAY_QUERIES(GL_TEXTURE_COORD_ARRAY),
+                        nq[6] = {GL_NORMAL_ARRAY, 0, GL_NORMAL_ARRAY_TYPE, GL_NORMAL_ARRAY_STRIDE,
+                                 GL_NORMAL_ARRAY_POINTER, GL_NORMAL_ARRAY_BUFFER_BINDING},
+                        fq[6] = {GL_FOG_COORD_ARRAY, 0, GL_FOG_COORD_ARRAY_TYPE, GL_FOG_COORD_ARRAY_STRIDE,
+                                 GL_FOG_COORD_ARRAY_POINTER, GL_FOG_COORD_ARRAY_BUFFER_BINDING},
+                        eq[6] = {GL_EDGE_FLAG_ARRAY, 0, 0, GL_EDGE_FLAG_ARRAY_STRIDE, GL_EDGE_FLAG_ARRAY_POINTER,
+                                 GL_EDGE_FLAG_ARRAY_BUFFER_BINDING};
+    defaults(a);
+    a->vertex = read_array(gl, vq, 0, &a->buffers.vertex);
+    a->normal = read_array(gl, nq, 3, &a->buffers.normal);
+    a->color = read_array(gl, cq, 0, &a->buffers.color);
+    a->secondary = read_array(gl, sq, 0, &a->buffers.secondary);
+    GLint active = get_int(gl, GL_CLIENT_ACTIVE_TEXTURE);
+    for (int u = 0; u < c->st.limits.max_texture_coords && u < LGL_MAX_TEXTURE_UNITS; u++) {
+        gl->ClientActiveTexture(GL_TEXTURE0 + (GLenum)u);
+        a->texcoord[u] = read_array(gl, tq, 0, &a->buffers.texcoord[u]);
+    }
+    gl->ClientActiveTexture((GLenum)active);
+    a->fog_coord_pointer = read_array(gl, fq, 1, &a->buffers.fog_coord);
+    a->fog_coord = a->fog_coord_pointer.enabled;
+    a->edge_flag_pointer = read_array(gl, eq, 1, &a->buffers.edge_flag);
+    a->edge_flag = a->edge_flag_pointer.enabled;
+    a->index = gl->IsEnabled(GL_INDEX_ARRAY) != 0;
+    a->buffers.element = (GLuint)get_int(gl, GL_ELEMENT_ARRAY_BUFFER_BINDING);
+}
+
+/* The backend's errors while litgl looks: the program's pending one is
+ * kept (as litgl's), litgl's own dropped. */
+static GLenum errors_aside(const lgl_gl_table *gl) { return gl->GetError(); }
+
+static void errors_back(lgl_context *c, GLenum pending)
+{
+    while (c->gl.GetError() != GL_NO_ERROR) {
+    }
+    if (pending != GL_NO_ERROR)
+        lgl_state_error(&c->st, pending);
+}
+
+/* Object `name`'s arrays as the backend has them now, into litgl's copy
+ * (lgl_state for the object bound).  Another object is bound for the
+ * reading and the bound one again after; a name the backend does not
+ * know binds nothing and changes nothing. */
+static void reread(lgl_context *c, GLuint name)
+{
+    struct lgl_vaos *t = table(c);
+    const lgl_gl_table *gl = &c->gl;
+    if (!t || c->st.in_begin || !gl->BindVertexArray)
+        return;
+    GLenum pending = errors_aside(gl);
+    vao_arrays a;
+    if (name == t->bound) {
+        read_bound(c, &a);
+        give(&a, &c->st);
+    } else {
+        gl->BindVertexArray(name);
+        if (backend_binding(c) == name) {
+            vao *o = find_or_add(t, name);
+            read_bound(c, &a);
+            if (o)
+                o->arrays = a;
+            else
+                pending = pending ? pending : GL_OUT_OF_MEMORY;
+        }
+        gl->BindVertexArray(t->bound);
+    }
+    errors_back(c, pending);
+}
+
+void lgl_vao_stash(lgl_context *c)
+{
+    struct lgl_vaos *t = table(c);
+    vao *o = t ? find_or_add(t, t->bound) : NULL;
+    if (o)
+        take(&o->arrays, &c->st);
+}
+
+/* After the backend's glPopClientAttrib, it may have bound the object of
+ * the push again and put back its arrays, or (that object deleted since)
+ * changed nothing: litgl follows what it did. */
+void lgl_vao_follow_backend(lgl_context *c)
+{
+    struct lgl_vaos *t = table(c);
+    if (!t || !c->gl.BindVertexArray)
+        return;
+    GLenum pending = errors_aside(&c->gl);
+    t->bound = backend_binding(c);
+    c->st.buffer_binding.array = (GLuint)get_int(&c->gl, GL_ARRAY_BUFFER_BINDING);
+    c->st.client_active_texture = get_int(&c->gl, GL_CLIENT_ACTIVE_TEXTURE) - GL_TEXTURE0;
+    errors_back(c, pending);
+    reread(c, t->bound);
+}
+
+/* The object a command names, 0 standing for the one bound in the
+ * EXT_direct_state_access commands that take none. */
+static void after(lgl_context *c, GLuint vaobj) { reread(c, vaobj); }
+
+static GLuint bound_now(lgl_context *c)
+{
+    struct lgl_vaos *t = table(c);
+    return t ? t->bound : 0;
+}
+
+#define OFFSET_CMD(NAME, PARAMS, ...)                                                                     \
+    void lgl_h_gl##NAME PARAMS                                                                            \
+    {                                                                                                     \
+        lgl_context *c = lgl_cur();                                                                       \
+        LGL_FORWARD(c, NAME, vaobj, __VA_ARGS__);                                                         \
+        after(c, vaobj);                                                                                  \
+    }
+
+OFFSET_CMD(VertexArrayVertexOffsetEXT, (GLuint vaobj, GLuint buffer, GLint size, GLenum type, GLsizei stride,
+                                        GLintptr offset), buffer, size, type, stride, offset)
+OFFSET_CMD(VertexArrayColorOffsetEXT, (GLuint vaobj, GLuint buffer, GLint size, GLenum type, GLsizei stride,
+                                       GLintptr offset), buffer, size, type, stride, offset)
+OFFSET_CMD(VertexArraySecondaryColorOffsetEXT, (GLuint vaobj, GLuint buffer, GLint size, GLenum type,
+                                                GLsizei stride, GLintptr offset), buffer, size, type, stride, offset)
+OFFSET_CMD(VertexArrayTexCoordOffsetEXT, (GLuint vaobj, GLuint buffer, GLint size, GLenum type, GLsizei stride,
+                                          GLintptr offset), buffer, size, type, stride, offset)
+OFFSET_CMD(VertexArrayMultiTexCoordOffsetEXT, (GLuint vaobj, GLuint buffer, GLenum texunit, GLint size,
+                                               GLenum type, GLsizei stride, GLintptr offset),
+           buffer, texunit, size, type, stride, offset)
+OFFSET_CMD(VertexArrayNormalOffsetEXT, (GLuint vaobj, GLuint buffer, GLenum type, GLsizei stride, GLintptr offset),
+           buffer, type, stride, offset)
+OFFSET_CMD(VertexArrayFogCoordOffsetEXT, (GLuint vaobj, GLuint buffer, GLenum type, GLsizei stride,
+                                          GLintptr offset), buffer, type, stride, offset)
+OFFSET_CMD(VertexArrayEdgeFlagOffsetEXT, (GLuint vaobj, GLuint buffer, GLsizei stride, GLintptr offset),
+           buffer, stride, offset)
+OFFSET_CMD(EnableVertexArrayEXT, (GLuint vaobj, GLenum array), array)
+OFFSET_CMD(DisableVertexArrayEXT, (GLuint vaobj, GLenum array), array)
+OFFSET_CMD(VertexArrayElementBuffer, (GLuint vaobj, GLuint buffer), buffer)
+
+/* Generic attribute 0 enabled in any object: lit draws ask the backend
+ * for it from now on (draw_indexed.c). */
+void lgl_h_glEnableVertexArrayAttrib(GLuint vaobj, GLuint index)
+{
+    lgl_context *c = lgl_cur();
+    c->generic0_seen |= index == 0;
+    LGL_FORWARD(c, EnableVertexArrayAttrib, vaobj, index);
+}
+
+void lgl_h_glEnableVertexArrayAttribEXT(GLuint vaobj, GLuint index)
+{
+    lgl_context *c = lgl_cur();
+    c->generic0_seen |= index == 0;
+    LGL_FORWARD(c, EnableVertexArrayAttribEXT, vaobj, index);
+}
+
+#define INDEXED_CMD(NAME)                                                                                 \
+    void lgl_h_gl##NAME(GLenum array, GLuint index)                                                       \
+    {                                                                                                     \
+        lgl_context *c = lgl_cur();                                                                       \
+        LGL_FORWARD(c, NAME, array, index);                                                               \
+        after(c, bound_now(c));                                                                           \
+    }
+
+INDEXED_CMD(EnableClientStateIndexedEXT)
+INDEXED_CMD(DisableClientStateIndexedEXT)
+INDEXED_CMD(EnableClientStateiEXT)
+INDEXED_CMD(DisableClientStateiEXT)
+
+void lgl_h_glClientAttribDefaultEXT(GLbitfield mask)
+{
+    lgl_context *c = lgl_cur();
+    lgl_vao_stash(c);
+    LGL_FORWARD(c, ClientAttribDefaultEXT, mask);
+    lgl_vao_follow_backend(c);
 }
 
 void lgl_vaos_free(lgl_context *c)

@@ -91,6 +91,12 @@ void lgl_vaos_free(lgl_context *c);
  * object 0 gets its own back after (src/api/vao.c). */
 bool lgl_vao_emit_begin(lgl_context *c);
 void lgl_vao_emit_end(lgl_context *c);
+/* Around a command that may change which object is bound and its arrays
+ * in ways litgl does not compute (glPopClientAttrib, the client-default
+ * commands): the arrays of the object bound put away before, and after,
+ * the binding and the bound object's arrays read back from the backend. */
+void lgl_vao_stash(lgl_context *c);
+void lgl_vao_follow_backend(lgl_context *c);
 
 /* The current context of this thread; when the program never bound one
  * through an interposed MakeCurrent, a process default context backed by

@@ -184,6 +184,128 @@ static void generic0(dc_result *r)
 static void s_switch(dc_result *r) { scenario(r, false); }
 static void s_delete(dc_result *r) { scenario(r, true); }
 
+#define OFFSET(floats) ((GLintptr)(sizeof(float) * (floats)))
+
+/* The direct-state-access commands on an object's arrays (Mesa 22.3's
+ * compatibility context has both EXT_ and ARB_direct_state_access):
+ * litgl's arrays follow them, for the object bound and for others. */
+static void dsa(dc_result *r)
+{
+    lights();
+    GLuint vao[3], elements;
+    glGenVertexArrays(2, vao);
+    glCreateVertexArrays(1, &vao[2]);
+    glGenBuffers(1, &elements);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, elements);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, sizeof fan_indices, fan_indices, GL_STATIC_DRAW);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+    GLuint a = fill_buffer(0.45f, 0.2f, 0.2f), b = fill_buffer(0.4f, -0.8f, 0.9f), g = fill_buffer(0.35f, 0.6f, 0.4f);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    /* object A set up while object 0 is bound */
+    glBindVertexArray(vao[0]);
+    glBindVertexArray(0);
+    glVertexArrayVertexOffsetEXT(vao[0], a, 3, GL_FLOAT, 0, 0);
+    glVertexArrayNormalOffsetEXT(vao[0], a, GL_FLOAT, 0, OFFSET(3 * VERTS));
+    glEnableVertexArrayEXT(vao[0], GL_VERTEX_ARRAY);
+    glEnableVertexArrayEXT(vao[0], GL_NORMAL_ARRAY);
+    glVertexArrayElementBuffer(vao[0], elements);
+    /* object B changed while bound */
+    glBindVertexArray(vao[1]);
+    glBindBuffer(GL_ARRAY_BUFFER, b);
+    point_at_buffer(false);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glVertexArrayColorOffsetEXT(vao[1], b, 4, GL_FLOAT, 0, OFFSET(6 * VERTS));
+    glEnableVertexArrayEXT(vao[1], GL_COLOR_ARRAY);
+    glVertexArrayNormalOffsetEXT(vao[1], a, GL_FLOAT, 0, OFFSET(3 * VERTS));
+    /* object G: generic attribute 0 through a vertex buffer binding */
+    glVertexArrayVertexBuffer(vao[2], 2, g, OFFSET(3), 3 * sizeof(float));
+    glVertexArrayAttribFormat(vao[2], 0, 3, GL_FLOAT, GL_FALSE, 0);
+    glVertexArrayAttribBinding(vao[2], 0, 2);
+    glEnableVertexArrayAttrib(vao[2], 0);
+    glVertexArrayNormalOffsetEXT(vao[2], g, GL_FLOAT, 0, OFFSET(3 * VERTS + 3));
+    glEnableVertexArrayEXT(vao[2], GL_NORMAL_ARRAY);
+    dc_error(r, "set-up");
+
+    glClearColor(0.1f, 0.1f, 0.1f, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glEnable(GL_COLOR_MATERIAL);
+    glColor3f(0.6f, 0.6f, 0.9f);
+    glBindVertexArray(vao[0]);
+    draw_at(-0.5f, 0.5f, true);
+    glBindVertexArray(vao[1]);
+    draw_at(0.5f, 0.5f, false);
+    glColor3f(0.9f, 0.6f, 0.3f);
+    glBindVertexArray(vao[2]);
+    glDrawArrays(GL_TRIANGLE_FAN, 0, VERTS - 1);
+    /* the bound object's arrays turned off through DSA: nothing drawn */
+    glBindVertexArray(vao[0]);
+    glDisableVertexArrayEXT(vao[0], GL_VERTEX_ARRAY);
+    draw_at(0.5f, -0.5f, true);
+    dc_error(r, "draws");
+    dc_image(r, "pixel");
+}
+
+/* glPopClientAttrib puts back the object bound at the push and its
+ * arrays; glPushClientAttribDefaultEXT pushes and sets GL's defaults. */
+static void pop_client(dc_result *r)
+{
+    lights();
+    GLuint vao[3];
+    glGenVertexArrays(3, vao);
+    glBindVertexArray(vao[0]);
+    fill_buffer(0.45f, 0.2f, 0.2f);
+    point_at_buffer(false);
+    glBindVertexArray(vao[1]);
+    GLuint b = fill_buffer(0.4f, -0.8f, 0.9f);
+    point_at_buffer(true);
+    glBindVertexArray(vao[2]);
+    fill_buffer(0.3f, 0.5f, 0.6f);
+    point_at_buffer(false);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glClearColor(0.1f, 0.1f, 0.1f, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glEnable(GL_COLOR_MATERIAL);
+    glColor3f(0.6f, 0.6f, 0.9f);
+
+    glBindVertexArray(vao[0]);
+    glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT);
+    glBindVertexArray(vao[1]);
+    glPopClientAttrib(); /* object A again */
+    draw_at(-0.5f, 0.5f, false);
+    glBindVertexArray(vao[1]);
+    glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT);
+    glDisableClientState(GL_NORMAL_ARRAY);
+    glBindVertexArray(vao[0]);
+    glBindBuffer(GL_ARRAY_BUFFER, b);
+    glVertexPointer(3, GL_FLOAT, 0, (const void *)OFFSET(3 * VERTS)); /* A's changed */
+    glPopClientAttrib(); /* object B again, its normals on */
+    draw_at(0.5f, 0.5f, false);
+    glBindVertexArray(vao[0]);
+    draw_at(-0.5f, -0.5f, false);
+    /* pushed object deleted before the pop */
+    glBindVertexArray(vao[2]);
+    glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT);
+    glBindVertexArray(vao[1]);
+    glDeleteVertexArrays(1, &vao[2]);
+    glPopClientAttrib();
+    GLint bound = -1;
+    glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &bound);
+    dc_put(r, "bound after popping a deleted object", bound == (GLint)vao[1] ? 1 : bound == 0 ? 0 : -1);
+    glColor3f(0.9f, 0.6f, 0.3f);
+    draw_at(0.5f, -0.5f, false);
+    /* defaults pushed: nothing drawn; popped: B's arrays */
+    glBindVertexArray(vao[1]);
+    glPushClientAttribDefaultEXT(GL_CLIENT_VERTEX_ARRAY_BIT);
+    draw_at(0, 0, false);
+    glPopClientAttrib();
+    glPushMatrix();
+    glScalef(0.4f, 0.4f, 1);
+    draw_at(0, 0, false);
+    glPopMatrix();
+    dc_error(r, "draws");
+    dc_image(r, "pixel");
+}
+
 int main(int argc, char **argv)
 {
     dc_only = argc > 1 ? argv[1] : NULL;
@@ -191,5 +313,7 @@ int main(int argc, char **argv)
     bad += dc_compare("lit draws after glBindVertexArray", s_switch);
     bad += dc_compare("the bound object deleted", s_delete);
     bad += dc_compare("generic attribute 0 as the position", generic0);
+    bad += dc_compare("direct state access", dsa);
+    bad += dc_compare("glPopClientAttrib", pop_client);
     return bad ? 1 : 0;
 }
