@@ -743,8 +743,25 @@ def entry_point(api, cmd):
                    "        if (!lgl_c->dl.execute)\n            %s\n    }\n"
                    % (compile_check(cmd), "lgl_dl_form_" + cmd.member if cmd.name in LIST_FORMS
                       else recorder_name(api, cmd), c_args(cmd), ret_nothing(cmd)))
+    elif cmd.name not in ("glNewList", "glEndList"):
+        out.append(executed_while_compiling(cmd))
     out.append("    %slgl_x_%s(%s);\n}\n\n" % (ret_prefix(cmd), cmd.member, c_args(cmd)))
     return "".join(out)
+
+
+def executed_while_compiling(cmd):
+    """A command run at once, called while a list is compiled: inside the
+    list's own glBegin of GL_COMPILE_AND_EXECUTE, Mesa's executor is
+    outside glBegin/glEnd (it runs the list's primitive when it compiles
+    it) except in the window src/dlist/cae_window.h models; the command
+    runs as litgl's state says it is there (issue 15)."""
+    keep = "%s lgl_r = " % cmd.ret if cmd.returns() else ""
+    give = "return lgl_r;" if cmd.returns() else "return;"
+    return ("    if (__builtin_expect(lgl_c->dl.compiling, 0)) {\n"
+            "        const bool lgl_was = lgl_cae_exec_begin(lgl_c);\n"
+            "        %slgl_x_%s(%s);\n"
+            "        lgl_cae_exec_end(lgl_c, lgl_was);\n"
+            "        %s\n    }\n" % (keep, cmd.member, c_args(cmd), give))
 
 
 def executor(api, cmd):

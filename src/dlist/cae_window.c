@@ -15,7 +15,8 @@
 enum { A_POS, A_NORMAL, A_COLOR0, A_COLOR1, A_FOG, A_EDGE, A_TEX0, A_MAT0 = A_TEX0 + 8 };
 
 /* How a command enters the store. */
-enum kind { K_FLUSH, K_NEUTRAL, K_BEGIN, K_END, K_VERTEX, K_ATTRIB, K_MULTITEX, K_MATERIAL, K_RECT, K_SHADE };
+enum kind { K_FLUSH, K_NEUTRAL, K_BEGIN, K_END, K_VERTEX, K_ATTRIB, K_MULTITEX, K_MATERIAL, K_RECT, K_SHADE,
+            K_FLUSH_IN_BEGIN };
 
 typedef struct cmd_class {
     unsigned char kind, attr, size;
@@ -68,6 +69,10 @@ static cmd_class classify(const char *name)
         return (cmd_class){K_MATERIAL, 0, 0};
     if (typed(name, "glRect", "sifdv"))
         return (cmd_class){K_RECT, 0, 0};
+    /* Allowed between glBegin and glEnd and not kept in the store: Mesa
+     * compiles the store before them there too. */
+    if (!strncmp(name, "glCallList", 10) || !strncmp(name, "glEvalCoord", 11) || !strncmp(name, "glEvalPoint", 11))
+        return (cmd_class){K_FLUSH_IN_BEGIN, 0, 0};
     /* Other per-vertex commands Mesa keeps in the store without a flush
      * (not modelled as attributes: colour index, generic attributes). */
     if (!strncmp(name, "glIndex", 7) || !strncmp(name, "glVertexAttrib", 14) || !strcmp(name, "glArrayElement") ||
@@ -149,6 +154,14 @@ static void material(lgl_cae_model *m, GLenum face, GLenum pname, bool execute)
     }
 }
 
+/* Whether a command of kind k compiles the store before it.  One not
+ * allowed between glBegin and glEnd, inside the list's primitive, is
+ * refused by Mesa's list compiler before anything else: no flush. */
+static bool flushes(const lgl_cae_model *m, enum kind k)
+{
+    return k == K_FLUSH_IN_BEGIN || (k == K_FLUSH && !m->in_prim);
+}
+
 static void model_record(lgl_cae_model *m, unsigned command, const unsigned char *payload, bool execute)
 {
     cmd_class k = class_of(command);
@@ -189,7 +202,8 @@ static void model_record(lgl_cae_model *m, unsigned command, const unsigned char
     case K_SHADE: /* flushed after it runs: lgl_h_glShadeModel */
         break;
     default:
-        flush(m, execute);
+        if (flushes(m, k.kind))
+            flush(m, execute);
         break;
     }
 }
@@ -224,7 +238,7 @@ void lgl_cae_before_record(lgl_context *c, unsigned command)
     catch_up(c);
     /* Mesa compiles the store before the command runs; glShadeModel runs
      * first (lgl_h_glShadeModel flushes after it). */
-    if (class_of(command).kind == K_FLUSH)
+    if (flushes(&c->dl.cae, class_of(command).kind))
         flush(&c->dl.cae, c->dl.execute);
 }
 
@@ -266,6 +280,19 @@ bool lgl_cae_refuse(lgl_context *c)
     lgl_state_error(&c->st, GL_INVALID_OPERATION);
     return true;
 }
+
+bool lgl_cae_exec_begin(lgl_context *c)
+{
+    /* Mesa's executor is outside but in the window, where only the
+     * commands that check it themselves refuse (the glGet*v do not): their
+     * handlers ask lgl_cae_refuse. */
+    bool was = c->st.in_begin;
+    if (c->dl.execute && !c->bypass)
+        c->st.in_begin = false;
+    return was;
+}
+
+void lgl_cae_exec_end(lgl_context *c, bool was) { c->st.in_begin = was; }
 
 /* ---- the executed commands Mesa refuses inside its glBegin ---- */
 

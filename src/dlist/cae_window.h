@@ -52,6 +52,13 @@ bool lgl_cae_refuse(struct lgl_context *c);
  * compiled without its glEnd yet: Mesa's vertex store is inside a
  * primitive), and the offset of that glBegin's record. */
 bool lgl_cae_list_open(struct lgl_context *c, size_t *begin_at);
+/* Around a command GL runs at once, called while a list is compiled:
+ * inside a GL_COMPILE_AND_EXECUTE list's own glBegin, litgl's glBegin
+ * state is set to Mesa's executor's for it (outside; the window is for
+ * the handlers of the commands that check it, lgl_cae_refuse) and put
+ * back after; lgl_cae_exec_begin returns what to put back. */
+bool lgl_cae_exec_begin(struct lgl_context *c);
+void lgl_cae_exec_end(struct lgl_context *c, bool was);
 /* The record just appended, of `bytes`, was moved before the open glBegin
  * (list_forms.c). */
 void lgl_cae_moved_before_block(struct lgl_context *c, size_t bytes);

@@ -81,7 +81,13 @@ void lgl_vertex_begin(lgl_context *c, GLenum mode)
     c->st.in_begin = true;
     if (!im->buffering) {
         lgl_arrays_settle(c); /* glBegin is blind to lent arrays: the backend draws this block */
-        if (im->from_list && mode == GL_QUADS)
+        /* And an unlit block of a list being compiled with
+         * GL_COMPILE_AND_EXECUTE: Mesa runs the list's primitive only when
+         * it compiles it, and meanwhile its executor is outside glBegin for
+         * the commands run at once (src/dlist/cae_window.h); compiling the
+         * block into a list of its own keeps the backend outside too. */
+        bool cae = c->dl.compiling && c->dl.execute && !c->bypass;
+        if ((im->from_list && mode == GL_QUADS) || cae)
             backend_list_begin(c);
         c->gl.Begin(mode);
     }

@@ -201,7 +201,19 @@ class Generated(unittest.TestCase):
                      "glRenderMode", "glReadPixels", "glPixelStorei",
                      "glFinish", "glEnableClientState", "glGenTextures",
                      "glBufferData", "glClientActiveTextureARB"]:
-            self.assertNotIn("dl.compiling", self.defs[name], name)
+            self.assert_runs_at_once(name)
+
+    def assert_runs_at_once(self, name):
+        """Nothing recorded; while compiling, run as Mesa's executor is
+        there (outside a GL_COMPILE_AND_EXECUTE list's own glBegin, issue
+        15), but for the list commands themselves."""
+        body = self.defs[name]
+        self.assertNotIn("lgl_dl_rec_", body, name)
+        self.assertNotIn("lgl_dl_form_", body, name)
+        if name in ("glNewList", "glEndList"):
+            self.assertNotIn("dl.compiling", body, name)
+        else:
+            self.assertIn("lgl_cae_exec_begin(lgl_c);", body, name)
 
     def test_later_versions_and_backend_extensions_exported(self):
         # Every command of GL 2.0-4.6 and of every extension in
@@ -236,7 +248,7 @@ class Generated(unittest.TestCase):
                      "glVertexAttribPointer", "glEnableVertexAttribArray",
                      "glBindBufferBase", "glBufferStorage", "glGetStringi",
                      "glMultiModeDrawArraysIBM", "glPrimitiveRestartIndexNV"]:
-            self.assertNotIn("dl.compiling", self.defs[name], name)
+            self.assert_runs_at_once(name)
 
     def test_draws_lists_refuse(self):
         for name in ["glDrawArraysInstanced", "glDrawArraysInstancedARB",

@@ -91,3 +91,10 @@ test('list_forms', executable('test_list_forms', 'test_list_forms.c', link_with:
 # Vertex array objects and generic attribute 0 as the position (src/api/vao.c).
 test('vao', executable('test_vao', 'test_vao.c', link_with: gl_harness,
   dependencies: gl_test_deps), suite: 'gl', timeout: 300)
+# Commands run at once inside the glBegin of a list compiled with
+# GL_COMPILE_AND_EXECUTE: answered as Mesa's executor, outside glBegin
+# there, answers them (issue 15); on OSMesa alone the same answers.
+test('cae_begin', executable('test_cae_begin', 'test_cae_begin.c', dependencies: [litgl_dep, osmesa_dep]),
+  suite: 'gl', timeout: 60)
+test('cae_begin-mesa', executable('test_cae_begin_mesa', 'test_cae_begin.c', dependencies: [osmesa_dep]),
+  suite: 'gl', timeout: 60)
