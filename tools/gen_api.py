@@ -764,6 +764,20 @@ def executed_while_compiling(cmd):
             "        %s\n    }\n" % (keep, cmd.member, c_args(cmd), give))
 
 
+def bypassed_in_begin(cmd):
+    """Under LITGL_BYPASS the backend is inside its own glBegin whenever
+    litgl's state says so: a handled command GL refuses there goes to the
+    backend to judge, as a forwarder does (issue 15), and litgl's state
+    does not move.  glEnd and glGetError keep their handlers."""
+    # allowed_in_begin takes any glColor... name: glColorMaterial is not one.
+    allowed = allowed_in_begin(cmd.name) and not cmd.name.startswith("glColorMaterial")
+    if allowed or cmd.name in ("glEnd", "glGetError"):
+        return ""
+    return ("    if (__builtin_expect(lgl_c->st.in_begin, 0) && lgl_c->bypass) {\n"
+            "        if (lgl_c->gl.%s)\n            %slgl_c->gl.%s(%s);\n        %s\n    }\n"
+            % (cmd.member, ret_prefix(cmd), cmd.member, cmd.arg_list(), ret_nothing(cmd)))
+
+
 def executor(api, cmd):
     """lgl_x_<Name>: what the command does, also on display-list replay:
     litgl's handled code, or the backend's function."""
@@ -772,7 +786,8 @@ def executor(api, cmd):
     settle = ("    (void)lgl_c;\n" if lent_arrays_blind(cmd.name)
               else "    lgl_arrays_settle(lgl_c);\n")
     if cmd.name in api.handled:
-        return head + settle + "    %slgl_h_%s(%s);\n}\n\n" % (ret_prefix(cmd), cmd.name, args)
+        return head + settle + bypassed_in_begin(cmd) + \
+            "    %slgl_h_%s(%s);\n}\n\n" % (ret_prefix(cmd), cmd.name, args)
     target = api.handled_target(cmd)
     if target:
         return head + "    %slgl_x_%s(%s);\n}\n\n" % (ret_prefix(cmd), target[2:], c_args(cmd))

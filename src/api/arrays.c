@@ -152,6 +152,8 @@ void lgl_h_glDisableClientState(GLenum cap) { client_state(cap, false); }
 void lgl_h_glClientActiveTexture(GLenum texture)
 {
     lgl_context *c = lgl_cur();
+    if (!lgl_api_outside_begin(c)) /* before the enum, as Mesa */
+        return;
     GLenum err = GL_NO_ERROR;
     if (texture < GL_TEXTURE0 || texture >= GL_TEXTURE0 + (GLenum)c->st.limits.max_texture_coords)
         err = GL_INVALID_ENUM;

@@ -43,6 +43,8 @@ void lgl_h_glPopAttrib(void)
 void lgl_h_glPushClientAttrib(GLbitfield mask)
 {
     lgl_context *c = lgl_cur();
+    if (!lgl_api_outside_begin(c))
+        return;
     limits(c);
     if (lgl_api_settle(c, lgl_client_attrib_push(&c->attrib, &c->st, mask)))
         c->gl.PushClientAttrib(mask);
@@ -53,6 +55,8 @@ void lgl_h_glPushClientAttrib(GLbitfield mask)
 void lgl_h_glPopClientAttrib(void)
 {
     lgl_context *c = lgl_cur();
+    if (!lgl_api_outside_begin(c))
+        return;
     limits(c);
     lgl_vao_stash(c);
     if (lgl_api_settle(c, lgl_client_attrib_pop(&c->attrib, &c->st))) {
@@ -65,6 +69,8 @@ void lgl_h_glPopClientAttrib(void)
 void lgl_h_glPushClientAttribDefaultEXT(GLbitfield mask)
 {
     lgl_context *c = lgl_cur();
+    if (!lgl_api_outside_begin(c))
+        return;
     limits(c);
     if (!lgl_api_settle(c, lgl_client_attrib_push(&c->attrib, &c->st, mask)) || !c->gl.PushClientAttribDefaultEXT)
         return;

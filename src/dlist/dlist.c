@@ -327,6 +327,12 @@ void lgl_h_glCallList(GLuint list)
         c->gl.CallList(list);
         return;
     }
+    /* Mesa's glCallList refuses the name 0 (a list's own call of it, on
+     * replay, is silent). */
+    if (list == 0 && c->dl.depth == 0) {
+        lgl_state_error(&c->st, GL_INVALID_VALUE);
+        return;
+    }
     call_list(c, list);
 }
 

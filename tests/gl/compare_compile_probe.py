@@ -84,10 +84,15 @@ def main():
     ap.add_argument("--mesa", required=True)
     ap.add_argument("--litgl", required=True)
     ap.add_argument("--only")
-    ap.add_argument("--kinds", help="run only these case kinds (prefixes: list,begin,outer)")
+    ap.add_argument("--only-from", help="a file of command names (handled.txt's form): only these")
+    ap.add_argument("--kinds", help="run only these case kinds (prefixes: list,begin,outer; imm only when named)")
     ap.add_argument("--save", help="write each run's answers into this folder")
     ap.add_argument("--known", help="known differences, each with its reason")
     a = ap.parse_args()
+    if a.only_from:
+        with open(a.only_from, encoding="utf-8") as f:
+            names = [w for w in (line.split("#", 1)[0].strip() for line in f) if w]
+        a.only = ",".join(([a.only] if a.only else []) + names)
     global KINDS
     KINDS = a.kinds
     known = set()

@@ -21,7 +21,9 @@
  * list1, begin0, begin1: outside or inside the list's glBegin; outer0,
  * outer1: the list called between the program's glBegin and glEnd, where
  * Mesa's replay runs some commands and refuses others; all-zero or
- * all-one arguments). */
+ * all-one arguments; and, only when --kinds names them, imm0, imm1: the
+ * command between the program's own glBegin and glEnd, no list: NOW is
+ * inside, END after glEnd, CALL 0). */
 #define _POSIX_C_SOURCE 200809L
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
@@ -45,20 +47,38 @@ typedef struct probe_case {
     bool outer;     /* the list called between the program's glBegin and glEnd */
     long i;
     double f;
+    bool immediate; /* no list: between the program's glBegin and glEnd (opt-in) */
 } probe_case;
 
 static const probe_case cases[] = {
-    {"list0", false, false, 0, 0.0},
-    {"list1", false, false, 1, 1.0},
-    {"begin0", true, false, 0, 0.0},
-    {"begin1", true, false, 1, 1.0},
-    {"outer0", false, true, 0, 0.0},
-    {"outer1", false, true, 1, 1.0},
+    {"list0", false, false, 0, 0.0, false},
+    {"list1", false, false, 1, 1.0, false},
+    {"begin0", true, false, 0, 0.0, false},
+    {"begin1", true, false, 1, 1.0, false},
+    {"outer0", false, true, 0, 0.0, false},
+    {"outer1", false, true, 1, 1.0, false},
+    {"imm0", true, false, 0, 0.0, true},
+    {"imm1", true, false, 1, 1.0, true},
 };
+
+/* The command between the program's own glBegin and glEnd. */
+static void run_immediate(const probe_command *cmd, void *fn, const probe_case *pc, char *out, size_t n)
+{
+    glBegin(GL_POINTS);
+    cmd->call(fn, pc->i, pc->f, scratch);
+    GLenum now = glGetError();
+    glEnd();
+    GLenum after = glGetError();
+    snprintf(out, n, "0x%04x 0x%04x 0x%04x", now, after, 0u);
+}
 
 /* The case in this (child) process: the three errors, as text. */
 static void run_case(const probe_command *cmd, void *fn, const probe_case *pc, char *out, size_t n)
 {
+    if (pc->immediate) {
+        run_immediate(cmd, fn, pc, out, n);
+        return;
+    }
     glNewList(1, GL_COMPILE);
     if (pc->in_begin)
         glBegin(GL_POINTS);
@@ -136,7 +156,7 @@ int main(int argc, char **argv)
         if (!selected(only, probe_commands[k].name))
             continue;
         for (int j = 0; j < ncases; j++)
-            if (!selected(kinds, cases[j].name))
+            if (!selected(kinds, cases[j].name) || (cases[j].immediate && !kinds))
                 continue;
             else if (k * ncases + j >= first && list)
                 printf("%d %s %s\n", k * ncases + j, probe_commands[k].name, cases[j].name);

@@ -75,6 +75,12 @@ test('compile-probe-gaps', python,
   # audit suite, leaves it out (--no-suite audit-subset); the sanitizer
   # pass, without the audit, runs it.
   suite: ['gl', 'audit-subset'], timeout: 900)
+# Every hand-written command between the program's own glBegin and glEnd
+# (no list), on OSMesa alone, under litgl and under LITGL_BYPASS, where
+# litgl must be transparent: the same errors (issue 15).
+test('begin-probe', python,
+  args: compile_probe_args + ['--only-from', files('../../src/api/handled.txt'), '--kinds', 'imm0'],
+  suite: 'gl', timeout: 300)
 # A list's glEnable called between the program's glBegin and glEnd:
 # refused by Mesa 22.3.6 as by litgl (issue 15; LITGL_BYPASS answered
 # glIsEnabled from litgl's state, which the bypassed GL_COMPILE had moved).
