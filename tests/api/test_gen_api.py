@@ -146,12 +146,29 @@ class Generated(unittest.TestCase):
         self.assertIn("LGL_GL_COMMAND_COUNT = %d" % len(names),
                       self.files["gl_table.h"])
 
+    BYPASSED_IN_BEGIN = re.compile(
+        r"    if \(__builtin_expect\(lgl_c->st\.in_begin, 0\) && lgl_c->bypass\) \{\n.*?\n    \}\n", re.S)
+
     def test_handled_run_litgl_code(self):
         for name in self.handled:
             body = self.execs[name[2:]]
             self.assertIn("lgl_h_%s(" % name, body)
-            self.assertNotIn("lgl_c->gl.", body)
+            # The backend directly only bypassed inside glBegin/glEnd.
+            self.assertNotIn("lgl_c->gl.", self.BYPASSED_IN_BEGIN.sub("", body))
             self.assertIn("lgl_h_%s(" % name, self.files["api_gen.h"])
+
+    def test_bypassed_inside_begin_the_backend_judges(self):
+        # LITGL_BYPASS inside glBegin/glEnd: a handled command GL refuses
+        # there goes to the backend (issue 15); the ones allowed there,
+        # glEnd and glGetError run litgl's code.
+        for name in ["glLightfv", "glMatrixMode", "glEnable", "glColorMaterial",
+                     "glVertexPointer", "glGetIntegerv", "glNewList"]:
+            body = self.execs[name[2:]]
+            self.assertRegex(body, self.BYPASSED_IN_BEGIN, name)
+            self.assertIn("lgl_c->gl.%s(" % name[2:], body, name)
+        for name in ["glVertex3f", "glNormal3f", "glMaterialfv", "glCallList",
+                     "glArrayElement", "glEnd", "glGetError"]:
+            self.assertNotRegex(self.execs[name[2:]], self.BYPASSED_IN_BEGIN, name)
 
     def test_every_command_exported_once(self):
         for c in self.api.commands:
