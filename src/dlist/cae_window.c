@@ -56,6 +56,10 @@ static cmd_class classify(const char *name)
         return (cmd_class){K_SHADE, 0, 0};
     if ((n = count_after(name, "glVertex")) > 0)
         return (cmd_class){K_VERTEX, A_POS, (unsigned char)n};
+    /* Mesa's glColor3 of another type than float is its glColor4f: four
+     * values in the store. */
+    if (count_after(name, "glColor") == 3 && strcmp(name, "glColor3f") != 0 && strcmp(name, "glColor3fv") != 0)
+        return (cmd_class){K_ATTRIB, A_COLOR0, 4};
     for (size_t k = 0; k < sizeof attribs / sizeof attribs[0]; k++)
         if ((n = count_after(name, attribs[k].prefix)) > 0)
             return (cmd_class){K_ATTRIB, attribs[k].attr, (unsigned char)n};

@@ -160,6 +160,31 @@ static void window_get_integer(bool lit)
     close_context(ctx);
 }
 
+/* Mesa's glColor3 of any type but float is its glColor4f (alpha 1): a
+ * four-value colour, new to a store whose colour had three, cuts it
+ * there, in the list's second primitive too (the window). */
+static void color3_is_four(bool lit)
+{
+    OSMesaContext ctx = open_context();
+    if (!ctx)
+        return;
+    if (lit)
+        glEnable(GL_LIGHTING);
+    glNewList(9, GL_COMPILE_AND_EXECUTE);
+    glBegin(GL_LINE_STRIP);
+    glColor3f(1, 0, 0);
+    glVertex2f(0, 0);
+    glVertex2f(1, 0);
+    glEnd();
+    glBegin(GL_QUADS);
+    glColor3us(38574, 56255, 5169);
+    expect("glColor3us: glGetError", 102, (long)glGetError(), GL_NO_ERROR);
+    glEnd();
+    glEndList();
+    expect("glColor3us: after glEndList", 102, (long)glGetError(), GL_INVALID_OPERATION);
+    close_context(ctx);
+}
+
 int main(void)
 {
     int runs = 0;
@@ -170,7 +195,8 @@ int main(void)
         run(1, true, lit);
         refused_no_window(lit);
         window_get_integer(lit);
-        runs += 4;
+        color3_is_four(lit);
+        runs += 5;
     }
     if (!failures)
         printf("ok %d cases\n", runs);
