@@ -129,6 +129,15 @@ NOT_COMPILED = {
     "glMultiModeDrawArraysIBM", "glMultiModeDrawElementsIBM",
     # handled by litgl (src/api/vao.c), run at once as in Mesa
     "glBindVertexArray",
+    # client state of direct state access, handled by litgl (src/api/vao.c,
+    # attrib.c), run at once as in Mesa
+    "glVertexArrayVertexOffsetEXT", "glVertexArrayColorOffsetEXT", "glVertexArraySecondaryColorOffsetEXT",
+    "glVertexArrayTexCoordOffsetEXT", "glVertexArrayMultiTexCoordOffsetEXT", "glVertexArrayNormalOffsetEXT",
+    "glVertexArrayFogCoordOffsetEXT", "glVertexArrayEdgeFlagOffsetEXT", "glEnableVertexArrayEXT",
+    "glDisableVertexArrayEXT", "glVertexArrayElementBuffer", "glEnableVertexArrayAttrib",
+    "glEnableVertexArrayAttribEXT", "glEnableClientStateIndexedEXT", "glDisableClientStateIndexedEXT",
+    "glEnableClientStateiEXT", "glDisableClientStateiEXT", "glClientAttribDefaultEXT",
+    "glPushClientAttribDefaultEXT",
 }
 
 # Name prefixes of commands GL executes at once (object names, queries of
@@ -734,8 +743,39 @@ def entry_point(api, cmd):
                    "        if (!lgl_c->dl.execute)\n            %s\n    }\n"
                    % (compile_check(cmd), "lgl_dl_form_" + cmd.member if cmd.name in LIST_FORMS
                       else recorder_name(api, cmd), c_args(cmd), ret_nothing(cmd)))
+    elif cmd.name not in ("glNewList", "glEndList"):
+        out.append(executed_while_compiling(cmd))
     out.append("    %slgl_x_%s(%s);\n}\n\n" % (ret_prefix(cmd), cmd.member, c_args(cmd)))
     return "".join(out)
+
+
+def executed_while_compiling(cmd):
+    """A command run at once, called while a list is compiled: inside the
+    list's own glBegin of GL_COMPILE_AND_EXECUTE, Mesa's executor is
+    outside glBegin/glEnd (it runs the list's primitive when it compiles
+    it) except in the window src/dlist/cae_window.h models; the command
+    runs as litgl's state says it is there (issue 15)."""
+    keep = "%s lgl_r = " % cmd.ret if cmd.returns() else ""
+    give = "return lgl_r;" if cmd.returns() else "return;"
+    return ("    if (__builtin_expect(lgl_c->dl.compiling, 0)) {\n"
+            "        const bool lgl_was = lgl_cae_exec_begin(lgl_c);\n"
+            "        %slgl_x_%s(%s);\n"
+            "        lgl_cae_exec_end(lgl_c, lgl_was);\n"
+            "        %s\n    }\n" % (keep, cmd.member, c_args(cmd), give))
+
+
+def bypassed_in_begin(cmd):
+    """Under LITGL_BYPASS the backend is inside its own glBegin whenever
+    litgl's state says so: a handled command GL refuses there goes to the
+    backend to judge, as a forwarder does (issue 15), and litgl's state
+    does not move.  glEnd and glGetError keep their handlers."""
+    # allowed_in_begin takes any glColor... name: glColorMaterial is not one.
+    allowed = allowed_in_begin(cmd.name) and not cmd.name.startswith("glColorMaterial")
+    if allowed or cmd.name in ("glEnd", "glGetError"):
+        return ""
+    return ("    if (__builtin_expect(lgl_c->st.in_begin, 0) && lgl_c->bypass) {\n"
+            "        if (lgl_c->gl.%s)\n            %slgl_c->gl.%s(%s);\n        %s\n    }\n"
+            % (cmd.member, ret_prefix(cmd), cmd.member, cmd.arg_list(), ret_nothing(cmd)))
 
 
 def executor(api, cmd):
@@ -746,7 +786,8 @@ def executor(api, cmd):
     settle = ("    (void)lgl_c;\n" if lent_arrays_blind(cmd.name)
               else "    lgl_arrays_settle(lgl_c);\n")
     if cmd.name in api.handled:
-        return head + settle + "    %slgl_h_%s(%s);\n}\n\n" % (ret_prefix(cmd), cmd.name, args)
+        return head + settle + bypassed_in_begin(cmd) + \
+            "    %slgl_h_%s(%s);\n}\n\n" % (ret_prefix(cmd), cmd.name, args)
     target = api.handled_target(cmd)
     if target:
         return head + "    %slgl_x_%s(%s);\n}\n\n" % (ret_prefix(cmd), target[2:], c_args(cmd))

@@ -5,6 +5,7 @@
  * of client indices (a restart ends the primitive and begins another of
  * the same mode, OpenGL 3.1, 2.8.1: so do separate draws).  Also the
  * draws whose positions come from generic attribute array 0. */
+#include <stdint.h>
 #include <stdlib.h>
 
 #include "api.h"
@@ -121,6 +122,22 @@ void lgl_h_glEnableVertexAttribArray(GLuint index)
     LGL_FORWARD(c, EnableVertexAttribArray, index);
 }
 
+/* Attribute 0 read from a buffer through its vertex buffer binding
+ * (ARB_vertex_attrib_binding, or glVertexAttribPointer, which sets both):
+ * the binding's offset plus the attribute's relative offset, at the
+ * binding's stride, as Mesa's draws read it. */
+static void *bound_address(const lgl_gl_table *gl, GLint *stride)
+{
+    GLint binding = 0, relative = 0;
+    GLint64 offset = 0;
+    gl->GetVertexAttribiv(0, GL_VERTEX_ATTRIB_BINDING, &binding);
+    gl->GetVertexAttribiv(0, GL_VERTEX_ATTRIB_RELATIVE_OFFSET, &relative);
+    if (gl->GetInteger64i_v)
+        gl->GetInteger64i_v(GL_VERTEX_BINDING_OFFSET, (GLuint)binding, &offset);
+    gl->GetIntegeri_v(GL_VERTEX_BINDING_STRIDE, (GLuint)binding, stride);
+    return (void *)((uintptr_t)offset + (uintptr_t)relative);
+}
+
 bool lgl_generic0_take(lgl_context *c)
 {
     const lgl_gl_table *gl = &c->gl;
@@ -140,21 +157,25 @@ bool lgl_generic0_take(lgl_context *c)
     void *ptr = NULL;
     if (on)
         gl->GetVertexAttribPointerv(0, GL_VERTEX_ATTRIB_ARRAY_POINTER, &ptr);
+    if (on && buffer && gl->GetIntegeri_v)
+        ptr = bound_address(gl, &stride);
     while (gl->GetError() != GL_NO_ERROR) {
     }
     if (pending != GL_NO_ERROR)
         lgl_state_error(&c->st, pending);
     if (!on)
         return true;
-    /* litgl reads positions as unnormalized numbers: other forms of
-     * generic attribute 0 go to the backend as they are, unlit. */
-    if (integer || (normalized && type != GL_FLOAT && type != GL_DOUBLE) || size < 2)
+    /* Pure integers (glVertexAttribIPointer) are no position without a
+     * program: Mesa draws nothing from them, and neither does litgl.  A
+     * normalized integer array is read as Mesa's glArrayElement reads it:
+     * GL 2.1's (2c + 1) / (2^b - 1), what litgl's normalized reads give. */
+    if (integer || size < 2)
         return false;
     lgl_state *s = &c->st;
     c->generic0 = (struct lgl_generic0_swap){.active = true, .array = s->vertex_array,
                                              .buffer = s->buffer_binding.vertex};
     s->vertex_array = (lgl_client_array){.enabled = true, .size = size, .type = (GLenum)type, .stride = stride,
-                                         .ptr = ptr};
+                                         .ptr = ptr, .normalized = normalized != 0};
     s->buffer_binding.vertex = (GLuint)buffer;
     return true;
 }

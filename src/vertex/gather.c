@@ -209,6 +209,7 @@ void lgl_gather(const lgl_client_array *a, size_t first, size_t count, int ncomp
 {
     size_t tsize = lgl_type_size(a->type);
     ptrdiff_t stride = a->stride ? (ptrdiff_t)a->stride : (ptrdiff_t)lgl_element_size(a);
+    normalized |= a->normalized;
     int have = a->size < ncomp ? a->size : ncomp;
     const unsigned char *base = element_at((const unsigned char *)a->ptr, stride, first);
     if (packed_type(a->type) || a->bgra) {

@@ -91,6 +91,12 @@ test('compile-probe-gaps', python,
   # audit suite, leaves it out (--no-suite audit-subset); the sanitizer
   # pass, without the audit, runs it.
   suite: ['gl', 'audit-subset'], timeout: 900, priority: 80)
+# Every hand-written command between the program's own glBegin and glEnd
+# (no list), on OSMesa alone, under litgl and under LITGL_BYPASS, where
+# litgl must be transparent: the same errors (issue 15).
+test('begin-probe', python,
+  args: compile_probe_args + ['--only-from', files('../../src/api/handled.txt'), '--kinds', 'imm0'],
+  suite: 'gl', timeout: 300, priority: 40)
 # A list's glEnable called between the program's glBegin and glEnd:
 # refused by Mesa 22.3.6 as by litgl (issue 15; LITGL_BYPASS answered
 # glIsEnabled from litgl's state, which the bypassed GL_COMPILE had moved).
@@ -107,3 +113,10 @@ test('list_forms', executable('test_list_forms', 'test_list_forms.c', link_with:
 # Vertex array objects and generic attribute 0 as the position (src/api/vao.c).
 test('vao', executable('test_vao', 'test_vao.c', link_with: gl_harness,
   dependencies: gl_test_deps), suite: 'gl', timeout: 300)
+# Commands run at once inside the glBegin of a list compiled with
+# GL_COMPILE_AND_EXECUTE: answered as Mesa's executor, outside glBegin
+# there, answers them (issue 15); on OSMesa alone the same answers.
+test('cae_begin', executable('test_cae_begin', 'test_cae_begin.c', dependencies: [litgl_dep, osmesa_dep]),
+  suite: 'gl', timeout: 60)
+test('cae_begin-mesa', executable('test_cae_begin_mesa', 'test_cae_begin.c', dependencies: [osmesa_dep]),
+  suite: 'gl', timeout: 60)
