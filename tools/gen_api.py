@@ -267,12 +267,19 @@ UNPACKED |= {"gl%s%sImage%dDEXT" % (pre, sub, d)
 
 # What may be called between glBegin and glEnd (OpenGL 2.1, 2.6.3); any
 # other command there is GL_INVALID_OPERATION.
+# State commands named like the attribute commands above (glColor...,
+# glIndex..., glVertexAttrib..., glVertex...) that GL refuses between
+# glBegin and glEnd as Mesa does (tests/gl/test_begin_state.c).
+NOT_IN_BEGIN = re.compile(r"gl(ColorMask|ColorMaterial|ColorFragmentOp|IndexMask|VertexArray|"
+                          r"VertexAttrib(Binding|Divisor|I?L?Format)|VertexBindingDivisor)")
+
+
 def allowed_in_begin(name):
     return bool(re.match(
         r"gl(Vertex|Color|SecondaryColor|Index|Normal|Material|TexCoord|"
         r"MultiTexCoord|FogCoord|EdgeFlag|EvalCoord|EvalPoint|VertexAttrib|"
         r"ArrayElement|CallList)", name)) and not name.endswith("Pointer") \
-        and "Pointer" not in name
+        and "Pointer" not in name and not NOT_IN_BEGIN.match(name)
 
 # ---------------------------------------------------------------------------
 # Reading the registry.
@@ -769,8 +776,7 @@ def bypassed_in_begin(cmd):
     litgl's state says so: a handled command GL refuses there goes to the
     backend to judge, as a forwarder does (issue 15), and litgl's state
     does not move.  glEnd and glGetError keep their handlers."""
-    # allowed_in_begin takes any glColor... name: glColorMaterial is not one.
-    allowed = allowed_in_begin(cmd.name) and not cmd.name.startswith("glColorMaterial")
+    allowed = allowed_in_begin(cmd.name)
     if allowed or cmd.name in ("glEnd", "glGetError"):
         return ""
     return ("    if (__builtin_expect(lgl_c->st.in_begin, 0) && lgl_c->bypass) {\n"

@@ -50,6 +50,9 @@ endforeach
 # primitive, attributes, budget, step-aside cases, GL_EQUAL multipass.
 test_adaptive = executable('test_adaptive', 'test_adaptive.c', link_with: gl_harness, dependencies: gl_test_deps)
 test('adaptive', test_adaptive, suite: ['gl', 'refine'], timeout: 300)
+# State commands GL refuses inside glBegin, in a lit glBegin litgl buffers.
+test('begin_state', executable('test_begin_state', 'test_begin_state.c', link_with: gl_harness,
+  dependencies: gl_test_deps), suite: 'gl', timeout: 120)
 # Triangles covering no pixel centre still reach a multisampled framebuffer.
 test('adaptive-msaa', executable('test_adaptive_msaa', 'test_adaptive_msaa.c', link_with: gl_harness,
   dependencies: gl_test_deps), suite: ['gl', 'refine'], timeout: 120)
