@@ -166,6 +166,10 @@ static void norm_array(GLenum type, void *out)
         for (int k = 0; k < 3; k++) {
             double v = uns ? (verts[i][k] + 1) / 2 : verts[i][k];
             double q = v * max + (v < 0 ? -0.5 : 0.5);
+            /* verts reach past [-1, 1]: clamped to the type's range (a
+             * conversion out of it is undefined; UBSan's float-cast-overflow) */
+            double lo = uns ? 0 : type == GL_INT_2_10_10_10_REV ? -512 : -max - 1;
+            q = q < lo ? lo : q > max ? max : q;
             int n = i * 3 + k;
             switch (type) {
             case GL_BYTE: ((GLbyte *)out)[n] = (GLbyte)q; break;
