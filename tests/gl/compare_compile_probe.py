@@ -18,7 +18,10 @@ own run is compared: Mesa's contexts, one a case, cost some 20 times more
 under ASan's allocator (gaps: 4.9 CPU-s plain, 103 under ASan), and the
 bypass run (litgl forwarding every call) is compared in the plain pass;
 its path is under the sanitizers in every test that takes Mesa's answer
-through LITGL_BYPASS.
+through LITGL_BYPASS.  There litgl's run forks a case from a context no
+case has touched (compile-probe --fork) instead of creating a context a
+case: the same starting state, at some 0.6 of the CPU under ASan, where
+Mesa's contexts cost the most (compile_probe.c).
 Exit status 1 when some case differs (each is listed), except the known
 differences FILE names with their reasons ("NAME KIND RUN reason" a line;
 a known one that no longer differs is a failure too, so the list stays
@@ -39,13 +42,14 @@ def filters(only):
     return (["--only", only] if only else []) + (["--kinds", KINDS] if KINDS else [])
 
 
-def run(probe, env_extra, only, log):
+def run(probe, env_extra, only, log, fork=False):
     """{case index: (name, kind, answer)} for every case the probe has."""
-    # No rasterizer or lighting threads: a context a case is cheap.
+    # No rasterizer or lighting threads: a context a case is cheap, and a
+    # forking probe has one thread.
     env = dict(os.environ, LP_NUM_THREADS="0", LITGL_OVERLAP="0", **env_extra)
     results, start = {}, 0
     while True:
-        args = [probe, "--start", str(start)] + filters(only)
+        args = [probe, "--start", str(start)] + filters(only) + (["--fork"] if fork else [])
         p = subprocess.run(args, env=env, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
                            text=True, check=False)
         last = start - 1
@@ -107,7 +111,7 @@ def main():
         os.makedirs(a.save, exist_ok=True)
     reference = os.environ.get("LITGL_PROBE_REFERENCE")
     mesa = run(reference or a.mesa, {}, a.only, log("mesa"))
-    runs = [("litgl", run(a.litgl, {"LITGL_BYPASS": ""}, a.only, log("litgl")))]
+    runs = [("litgl", run(a.litgl, {"LITGL_BYPASS": ""}, a.only, log("litgl"), fork=bool(reference)))]
     if not reference:
         runs.append(("bypass", run(a.litgl, {"LITGL_BYPASS": "1"}, a.only, log("bypass"))))
     bad = mesa_crashes = 0

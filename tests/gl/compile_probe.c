@@ -12,9 +12,16 @@
  *
  * Each case runs in a fresh context, so a command that runs at once
  * cannot leak state into the next case; a crash or a hang (20 s) ends
- * the process, and the driver runs it again from the next case.
+ * the process, and the driver runs it again from the next case.  With
+ * --fork each case runs instead in a child forked from a process holding
+ * one context no case has touched: the same starting state, and a crash
+ * or a hang ends only the child, whose line says how it died.  A fork
+ * costs more than a context here (page tables are slow to copy in this
+ * virtual machine: some 20 ms against 3 plain) but less under ASan,
+ * whose allocator maps and unmaps Mesa's large allocations, some 30 MB a
+ * context (8.9 against 14.5 CPU-s for 204 cases).
  *
- * Usage: compile-probe [--only PREFIX,...] [--kinds PREFIX,...] [--start CASE] [--list]
+ * Usage: compile-probe [--only PREFIX,...] [--kinds PREFIX,...] [--start CASE] [--list] [--fork]
  * (--kinds runs only the kinds named, as prefixes of KIND; --list names
  * the cases instead of running them)
  * Output: one line a case, "CASE NAME KIND NOW END CALL" (KIND list0,
@@ -33,6 +40,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "compile_probe.h"
@@ -97,31 +105,90 @@ static void run_case(const probe_command *cmd, void *fn, const probe_case *pc, c
     snprintf(out, n, "0x%04x 0x%04x 0x%04x", now, at_end, at_call);
 }
 
-/* Runs the case in a fresh context and prints its line.  A context is
- * cheap next to a fork of a process holding llvmpipe; a case that crashes
- * or hangs ends the process, and the driver starts it again after it. */
-static void probe(int index, const probe_command *cmd, const probe_case *pc)
+static unsigned char buffer[W * H * 4];
+
+static OSMesaContext new_context(void)
 {
-    void *fn = (void *)OSMesaGetProcAddress(cmd->name);
-    if (!fn) {
-        printf("%d %s %s no-address\n", index, cmd->name, pc->name);
-        return;
-    }
-    static unsigned char buffer[W * H * 4];
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
     if (!ctx || !OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, W, H)) {
         fprintf(stderr, "cannot create an OSMesa context\n");
         exit(2);
     }
-    memset(scratch, 0, sizeof scratch);
+    return ctx;
+}
+
+static void drop_context(OSMesaContext ctx)
+{
+    OSMesaMakeCurrent(NULL, NULL, GL_UNSIGNED_BYTE, 0, 0);
+    OSMesaDestroyContext(ctx);
+}
+
+/* The case's line, run in the current context. */
+static void probe_here(int index, const probe_command *cmd, void *fn, const probe_case *pc)
+{
     alarm(20);
     char line[128];
     run_case(cmd, fn, pc, line, sizeof line);
     alarm(0);
     printf("%d %s %s %s\n", index, cmd->name, pc->name, line);
     fflush(stdout);
-    OSMesaMakeCurrent(NULL, NULL, GL_UNSIGNED_BYTE, 0, 0);
-    OSMesaDestroyContext(ctx);
+}
+
+/* How a child that printed no line ended, in the driver's words. */
+static void print_death(int index, const probe_command *cmd, const probe_case *pc, int status)
+{
+    if (WIFSIGNALED(status) && WTERMSIG(status) == SIGALRM)
+        printf("%d %s %s died:hang\n", index, cmd->name, pc->name);
+    else if (WIFSIGNALED(status))
+        printf("%d %s %s died:signal%d\n", index, cmd->name, pc->name, WTERMSIG(status));
+    else
+        printf("%d %s %s died:exit%d\n", index, cmd->name, pc->name, WEXITSTATUS(status));
+}
+
+/* Runs the case in a child of this process, whose context no case has
+ * touched, and prints its line.  The child ends with _exit: it frees
+ * nothing, and it flushed what it printed.  scratch stays zero here:
+ * only the children write into it. */
+static void probe_forked(int index, const probe_command *cmd, void *fn, const probe_case *pc)
+{
+    fflush(stdout);
+    pid_t pid = fork();
+    if (pid < 0) {
+        perror("fork");
+        exit(2);
+    }
+    if (pid == 0) {
+        probe_here(index, cmd, fn, pc);
+        _exit(0);
+    }
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0)
+        ;
+    if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0))
+        print_death(index, cmd, pc, status);
+    fflush(stdout);
+}
+
+/* Runs the case in a fresh context of this process and prints its line. */
+static void probe_fresh(int index, const probe_command *cmd, void *fn, const probe_case *pc)
+{
+    OSMesaContext ctx = new_context();
+    memset(scratch, 0, sizeof scratch);
+    probe_here(index, cmd, fn, pc);
+    drop_context(ctx);
+}
+
+static void probe(int index, const probe_command *cmd, const probe_case *pc, bool forked)
+{
+    void *fn = (void *)OSMesaGetProcAddress(cmd->name);
+    if (!fn) {
+        printf("%d %s %s no-address\n", index, cmd->name, pc->name);
+        return;
+    }
+    if (forked)
+        probe_forked(index, cmd, fn, pc);
+    else
+        probe_fresh(index, cmd, fn, pc);
 }
 
 /* True when name starts with one of the comma-separated prefixes. */
@@ -140,10 +207,12 @@ int main(int argc, char **argv)
 {
     const char *only = NULL, *kinds = NULL;
     int first = 0;
-    bool list = false;
+    bool list = false, forked = false;
     for (int a = 1; a < argc; a++) {
         if (strcmp(argv[a], "--list") == 0)
             list = true;
+        else if (strcmp(argv[a], "--fork") == 0)
+            forked = true;
         else if (strcmp(argv[a], "--only") == 0 && a + 1 < argc)
             only = argv[++a];
         else if (strcmp(argv[a], "--kinds") == 0 && a + 1 < argc)
@@ -151,6 +220,12 @@ int main(int argc, char **argv)
         else if (strcmp(argv[a], "--start") == 0 && a + 1 < argc)
             first = atoi(argv[++a]);
     }
+    /* The context every forked case starts from, in a process of one
+     * thread (LP_NUM_THREADS=0 from the driver, and no shader cache, whose
+     * writer thread a child would lack: a fork copies only its caller). */
+    if (forked && !list)
+        setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);
+    OSMesaContext ctx = forked && !list ? new_context() : NULL;
     const int ncases = (int)(sizeof cases / sizeof cases[0]);
     for (int k = 0; k < probe_command_count; k++) {
         if (!selected(only, probe_commands[k].name))
@@ -161,7 +236,9 @@ int main(int argc, char **argv)
             else if (k * ncases + j >= first && list)
                 printf("%d %s %s\n", k * ncases + j, probe_commands[k].name, cases[j].name);
             else if (k * ncases + j >= first)
-                probe(k * ncases + j, &probe_commands[k], &cases[j]);
+                probe(k * ncases + j, &probe_commands[k], &cases[j], forked);
     }
+    if (ctx)
+        drop_context(ctx);
     return 0;
 }
