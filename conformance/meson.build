@@ -31,10 +31,13 @@ litgl_oracle = executable('litgl-oracle',
 # drivers, the plain build checks softpipe, and softpipe's contexts cost
 # 4-9 times more under ASan's allocator (a 10-seed sweep: 2.4 s CPU plain,
 # 10 s under ASan; llvmpipe 2.9 s and 7.8 s).
+# Their sweeps take llvmpipe's vertices from the draw module's
+# interpreter (conformance/run --interpreted-draw says why).
 conformance_backends = get_option('b_sanitize') == 'none' ? [] : ['--backends', 'llvmpipe']
 test('conformance-quick', python,
   args: [files('run'), '--quick', '--build', meson.project_build_root(),
-         '--out', meson.current_build_dir() / 'report-quick'] + conformance_backends,
+         '--out', meson.current_build_dir() / 'report-quick'] + conformance_backends +
+        (conformance_backends.length() > 0 ? ['--interpreted-draw'] : []),
   depends: [litgl_conform, litgl_oracle],
   suite: 'conformance',
   timeout: 600,
@@ -56,7 +59,8 @@ test('conformance-threshold-trips', python,
 # litgl-conform keeps its contexts and resets them between renders (render.c):
 # the answers must be those of a fresh context per render.
 test('conformance-contexts', python,
-  args: [files('run'), '--check-contexts', '--build', meson.project_build_root()] + conformance_backends,
+  args: [files('run'), '--check-contexts', '--build', meson.project_build_root()] + conformance_backends +
+        (conformance_backends.length() > 0 ? ['--interpreted-draw'] : []),
   depends: [litgl_conform],
   suite: 'conformance',
   timeout: 300,
