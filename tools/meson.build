@@ -117,6 +117,9 @@ if is_variable('litgl_dep')
   # The small-draw scene alone, for callgrind (bench/small_probe.c).
   executable('bench-small', files('bench/small_probe.c', 'bench/smalldraw.c'),
     dependencies: [litgl_dep, light_dep, osmesa_dep, m_dep])
+  # One of litgl-bench's frames in one mode, for whole-process CPU figures (bench/frame_probe.c).
+  executable('bench-frame', files('bench/frame_probe.c', 'bench/frame.c', 'bench/kernel.c'),
+    dependencies: [litgl_dep, light_dep, tools_common_dep, osmesa_dep, thread_dep, m_dep])
   # One scene, vertex or adaptive shading, for callgrind (bench/refine_probe.c).
   executable('bench-refine', files('bench/refine_probe.c'),
     dependencies: [litgl_dep, tools_common_dep, osmesa_dep, m_dep])

@@ -77,6 +77,8 @@ enum {
 extern const char *const bench_mode_names[MODE_COUNT];
 enum { SCENE_SPHERE8, SCENE_TEAPOTS, SCENE_BUNNY, SCENE_COUNT };
 extern const char *const bench_scene_names[SCENE_COUNT];
+/* One scene in one mode, FRAMES frames after a warm-up (bench-frame). */
+int bench_frame_probe(const bench_options *o, int scene, int mode, int frames);
 
 /* The small-draw scene (smalldraw.c): paths x modes, CPU ms per frame. */
 enum { SMALL_ARRAYS, SMALL_IMMEDIATE, SMALL_LIST, SMALL_PATH_COUNT };

@@ -306,6 +306,33 @@ static void keep_freed_memory(void)
 #endif
 }
 
+/* One scene in one mode, FRAMES frames after a warm-up, nothing else: for
+ * whole-process CPU figures of litgl against Mesa (bench-frame,
+ * frame_probe.c), each mode in a process of its own. */
+int bench_frame_probe(const bench_options *o, int scene, int mode, int frames)
+{
+    keep_freed_memory();
+    scenes s = {0};
+    tc_err err;
+    tc_scene_options to = {.kind = scene == SCENE_TEAPOTS ? TC_SCENE_TEAPOTS : TC_SCENE_BUNNY, .data_dir = o->data};
+    int rc = scene == SCENE_SPHERE8 ? tc_mesh_sphere(2 * 775, 775, 1.0f, &s.sphere, &err)
+                                    : tc_scene_load(scene == SCENE_TEAPOTS ? &s.teapots : &s.bunny, &to, &err);
+    frame_ctx f;
+    if (rc || make_ctx(&f, mode, o->width, o->height)) {
+        fprintf(stderr, "bench-frame: %s\n", rc ? err.msg : "cannot set up an OSMesa context");
+        return -1;
+    }
+    for (int k = 0; k <= frames; k++)
+        frame(&f, &s, scene, mode, o->width, o->height);
+    OSMesaDestroyContext(f.ctx);
+    free(f.pixels);
+    if (scene == SCENE_SPHERE8)
+        tc_mesh_free(&s.sphere);
+    else
+        tc_scene_free(scene == SCENE_TEAPOTS ? &s.teapots : &s.bunny);
+    return 0;
+}
+
 int bench_frames(const bench_options *o, bench_csv *csv, bench_results *r)
 {
     keep_freed_memory();
