@@ -190,32 +190,39 @@ static unsigned cm_bit(int term)
                                       : LGL_CMP_SPECULAR;
 }
 
-/* Light x material products, and whether any term can be non-zero.  The
- * products of both faces are kept (plan_fast_path reads them all); only
- * the faces lit count towards `any` and the specular bits. */
-static bool compile_light_colours(const lgl_env *env, const lgl_light_params *l,
-                                  const struct lgl_plan_real_d *p, struct lgl_plan_light_d *pl)
+/* The light x material products of the terms in `terms` (bit per
+ * LGL_TERM_*), both faces: plan_fast_path reads them all. */
+static void light_products(const lgl_env *env, const lgl_light_params *l, struct lgl_plan_light_d *pl,
+                           unsigned terms)
+{
+    for (int term = 0; term < 3; term++) {
+        if (!(terms & (1u << term)))
+            continue;
+        const double *light = light_colour(l, term);
+        for (int c = 0; c < 3; c++)
+            pl->colour[term][c] = lgl_finite_or_zero(light[c]);
+        for (int face = 0; face < 2; face++) {
+            const double *material = material_colour(&env->material[face], term);
+            for (int c = 0; c < 3; c++)
+                pl->product[face][term][c] = pl->colour[term][c] * lgl_finite_or_zero(material[c]);
+        }
+    }
+}
+
+static bool nonzero3(const double *v) { return v[0] != 0.0 || v[1] != 0.0 || v[2] != 0.0; }
+
+/* Whether any term of the light can be non-zero on the faces lit, and its
+ * specular bits, from its products and colours. */
+static bool light_contributes(const lgl_env *env, const struct lgl_plan_real_d *p, struct lgl_plan_light_d *pl)
 {
     bool any = false;
     int faces = env->two_side ? 2 : 1;
-    for (int term = 0; term < 3; term++) {
-        const double *light = light_colour(l, term);
-        double lc[3];
-        for (int c = 0; c < 3; c++)
-            pl->colour[term][c] = lc[c] = lgl_finite_or_zero(light[c]);
-        bool light_nonzero = lc[0] != 0.0 || lc[1] != 0.0 || lc[2] != 0.0;
-        for (int face = 0; face < 2; face++) {
-            const double *material = material_colour(&env->material[face], term);
-            double *product = pl->product[face][term];
-            for (int c = 0; c < 3; c++)
-                product[c] = lc[c] * lgl_finite_or_zero(material[c]);
-            if (face >= faces)
-                continue;
+    for (int face = 0; face < faces; face++) {
+        for (int term = 0; term < 3; term++) {
             bool replaced = (p->face[face].cm & cm_bit(term)) != 0;
-            bool nonzero = replaced ? light_nonzero : product[0] != 0.0 || product[1] != 0.0 || product[2] != 0.0;
+            bool nonzero = nonzero3(replaced ? pl->colour[term] : pl->product[face][term]);
             any = any || nonzero;
-            bool specular_ok = isfinite(env->material[face].shininess);
-            if (term == LGL_TERM_SPECULAR && nonzero && specular_ok)
+            if (term == LGL_TERM_SPECULAR && nonzero && isfinite(env->material[face].shininess))
                 pl->bits |= face == 0 ? LGL_PLAN_LIGHT_SPECULAR_FRONT : LGL_PLAN_LIGHT_SPECULAR_BACK;
         }
     }
@@ -409,7 +416,8 @@ void lgl_plan_compile(lgl_plan *plan, const lgl_env *env, enum lgl_precision pre
         memset(pl, 0, sizeof *pl);
         if (!l->enabled || !compile_light_geometry(l, pl))
             continue;
-        if (!compile_light_colours(env, l, d, pl)) {
+        light_products(env, l, pl, 7u); /* every term */
+        if (!light_contributes(env, d, pl)) {
             p->colour_dropped |= 1u << i;
             continue;
         }
@@ -492,6 +500,15 @@ static void update_modelview(lgl_plan *plan, const lgl_env *env)
     to_float_n(p->f.modelview, p->d.modelview, 16);
 }
 
+/* The terms (bit per LGL_TERM_*) whose material colour differs; the
+ * products of the others, light and material unchanged, stay. */
+static unsigned changed_terms(const lgl_material_params *a, const lgl_material_params *b)
+{
+    return (same(a->ambient, b->ambient, 3) ? 0u : 1u << LGL_TERM_AMBIENT) |
+           (same(a->diffuse, b->diffuse, 3) ? 0u : 1u << LGL_TERM_DIFFUSE) |
+           (same(a->specular, b->specular, 3) ? 0u : 1u << LGL_TERM_SPECULAR);
+}
+
 /* New materials: the faces, the light x material products and with them
  * the specular bits, variants and the fast path.  False when the set of
  * contributing lights changes: then the plan is compiled whole. */
@@ -501,6 +518,8 @@ static bool update_materials(lgl_plan *plan, const lgl_env *env)
     struct lgl_plan_real_d *d = &p->d;
     if (p->colour_dropped)
         return false;
+    unsigned terms = changed_terms(&env->material[0], &plan->env.material[0]) |
+                     changed_terms(&env->material[1], &plan->env.material[1]);
     compile_face(env, 0, &d->face[0]);
     compile_face(env, 1, &d->face[1]);
     p->bits &= LGL_PLAN_NORMALS_ZERO;
@@ -509,7 +528,8 @@ static bool update_materials(lgl_plan *plan, const lgl_env *env)
         struct lgl_plan_light_d *pl = &d->light[k];
         int i = p->light_index[k];
         pl->bits &= ~(unsigned)(LGL_PLAN_LIGHT_SPECULAR_FRONT | LGL_PLAN_LIGHT_SPECULAR_BACK);
-        if (!compile_light_colours(env, &env->light[i], d, pl))
+        light_products(env, &env->light[i], pl, terms);
+        if (!light_contributes(env, d, pl))
             return false;
         pl->variant = light_variant(pl->bits);
         p->light_bits[i] = pl->bits;
@@ -517,12 +537,15 @@ static bool update_materials(lgl_plan *plan, const lgl_env *env)
     p->fast_path = plan_fast_path(p);
     for (int face = 0; face < 2; face++)
         round_face(&p->f.face[face], &d->face[face]);
+    /* of a light, only its bits, variant and the changed terms' products
+     * (from the first changed term to the last) read the material */
+    int lo = terms ? __builtin_ctz(terms) : 0, n = terms ? 3 * (32 - __builtin_clz(terms) - lo) : 0;
     for (int k = 0; k < p->light_count; k++) {
-        /* of a light, only its bits, variant and products read the material */
         struct lgl_plan_light_f *f = &p->f.light[k];
         f->bits = d->light[k].bits;
         f->variant = d->light[k].variant;
-        to_float_n(&f->product[0][0][0], &d->light[k].product[0][0][0], 18);
+        for (int face = 0; face < 2; face++)
+            to_float_n(f->product[face][lo], d->light[k].product[face][lo], n);
     }
     memcpy(plan->env.material, env->material, sizeof plan->env.material);
     return true;
