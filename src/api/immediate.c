@@ -104,6 +104,7 @@ static void color(float r, float g, float b, float a)
     s->color[3] = a;
     if (s->in_begin && c->imm.buffering)
         return;
+    lgl_current_forwarded(c);
     c->gl.Color4f(r, g, b, a);
     if (s->color_material) {
         lgl_state_apply_color_material(s, s->color);
@@ -140,8 +141,10 @@ static void normal(float x, float y, float z)
     s->normal[0] = x;
     s->normal[1] = y;
     s->normal[2] = z;
-    if (!(s->in_begin && c->imm.buffering))
+    if (!(s->in_begin && c->imm.buffering)) {
+        lgl_current_forwarded(c);
         c->gl.Normal3f(x, y, z);
+    }
 }
 
 #define LGL_NORMAL_FORMS(sfx, T, CONV)                                                                    \
@@ -165,8 +168,10 @@ static void texcoord(float s_, float t, float r, float q)
     tc[1] = t;
     tc[2] = r;
     tc[3] = q;
-    if (!(s->in_begin && c->imm.buffering))
+    if (!(s->in_begin && c->imm.buffering)) {
+        lgl_current_forwarded(c);
         c->gl.TexCoord4f(s_, t, r, q);
+    }
 }
 
 #define LGL_TEXCOORD_FORMS(sfx, T)                                                                        \
@@ -203,6 +208,7 @@ static void multitexcoord(GLenum target, float s_, float t, float r, float q)
     lgl_state *s = &c->st;
     int unit = (int)(target & 7u);
     float v[4] = {s_, t, r, q};
+    lgl_current_forwarded(c); /* unit 0's, unless it buffers below */
     if (unit >= s->limits.max_texture_coords) {
         LGL_FORWARD(c, MultiTexCoord4f, target, s_, t, r, q);
         return;

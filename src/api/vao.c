@@ -246,6 +246,7 @@ void lgl_vao_emit_end(lgl_context *c)
         defaults(&fresh);
     load(c, zero ? &zero->arrays : &fresh);
     c->color_lent = false; /* object 0 has its own colour array back */
+    lgl_current_forwarded(c);
     c->gl.BindVertexArray(c->vaos->bound);
 }
 

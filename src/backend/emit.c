@@ -208,11 +208,12 @@ static void give_back_immediate(lgl_context *c, binder *b)
  * it back after a draw: an error that is not the program's then. */
 static bool backwards_arrays(const lgl_state *s)
 {
-    bool any = s->vertex_array.stride < 0 || s->normal_array.stride < 0 || s->color_array.stride < 0 ||
-               s->secondary_array.stride < 0 || s->fog_coord_pointer.stride < 0 || s->edge_flag_pointer.stride < 0;
+    /* one sign bit of all the strides ORed: no branch per array, every draw asks */
+    GLsizei any = s->vertex_array.stride | s->normal_array.stride | s->color_array.stride |
+                  s->secondary_array.stride | s->fog_coord_pointer.stride | s->edge_flag_pointer.stride;
     for (int u = 0; u < LGL_MAX_TEXTURE_UNITS; u++)
-        any = any || s->texcoord_array[u].stride < 0;
-    return any;
+        any |= s->texcoord_array[u].stride;
+    return any < 0;
 }
 
 /* Around a hand-back with such arrays: the backend's pending error is kept
@@ -324,6 +325,7 @@ static void return_arrays(lgl_context *c)
     const lgl_gl_table *gl = &c->gl;
     const lgl_state *s = &c->st;
     c->color_lent = false;
+    lgl_current_forwarded(c); /* what follows may change them */
     if (s->array_lock.locked)
         gl->UnlockArraysEXT();
     binder b = {.gl = gl, .bound = s->buffer_binding.array};

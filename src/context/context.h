@@ -64,6 +64,15 @@ typedef struct lgl_context {
         bool active, tex0_constant;
         const float *pos, *nrm, *tex;
     } imm_lent;
+    /* The current colour, normal and unit 0 coordinates litgl last gave
+     * the backend after a lit glBegin/glEnd (src/vertex/immediate.c).
+     * valid only while the arrays stay lent, and until a current value
+     * or a backend list reaches the backend (lgl_current_forwarded): any
+     * other command that could change them ends the lending first. */
+    struct lgl_sent_current {
+        bool valid;
+        float color[4], normal[3], tex0[4];
+    } sent_current;
     /* glMaterial is not forwarded while nothing in the backend reads its
      * material (src/backend/material.c): stale says the backend's may
      * differ from litgl's; fragment_program_seen, GL_FRAGMENT_PROGRAM_ARB
@@ -116,6 +125,9 @@ static inline lgl_context *lgl_cur(void)
  * (emit.c): called by every executor but the few that cannot see it
  * (tools/gen_api.py, LENT_ARRAYS_BLIND) and by every forwarded draw. */
 void lgl_backend_return_arrays(lgl_context *c);
+/* A current value, or a list of the backend's, went to the backend. */
+static inline void lgl_current_forwarded(lgl_context *c) { c->sent_current.valid = false; }
+
 static inline void lgl_arrays_settle(lgl_context *c)
 {
     if (__builtin_expect(c->color_lent, 0))

@@ -297,6 +297,26 @@ static void flush_full_piece(lgl_context *c)
     im->nevents = 0;
 }
 
+/* The backend's current attributes become the last ones the program gave
+ * (the lit draw went through arrays and did not touch them); not given
+ * again while the backend has them from the last block, which a
+ * per-object program's blocks mostly end with (same last normal). */
+static void give_current(lgl_context *c)
+{
+    const lgl_state *s = &c->st;
+    struct lgl_sent_current *k = &c->sent_current;
+    if (k->valid && c->color_lent && memcmp(k->color, s->color, sizeof k->color) == 0 &&
+        memcmp(k->normal, s->normal, sizeof k->normal) == 0 && memcmp(k->tex0, s->texcoord[0], sizeof k->tex0) == 0)
+        return;
+    c->gl.Color4fv(s->color);
+    c->gl.Normal3fv(s->normal);
+    c->gl.TexCoord4fv(s->texcoord[0]);
+    memcpy(k->color, s->color, sizeof k->color);
+    memcpy(k->normal, s->normal, sizeof k->normal);
+    memcpy(k->tex0, s->texcoord[0], sizeof k->tex0);
+    k->valid = c->color_lent;
+}
+
 void lgl_vertex_end(lgl_context *c)
 {
     lgl_immediate *im = &c->imm;
@@ -305,6 +325,7 @@ void lgl_vertex_end(lgl_context *c)
     if (!im->buffering) {
         lgl_arrays_settle(c);
         c->gl.End();
+        lgl_current_forwarded(c); /* the block's own current values */
         if (im->in_backend_list) {
             c->gl.EndList();
             c->gl.CallList(im->backend_list);
@@ -320,11 +341,7 @@ void lgl_vertex_end(lgl_context *c)
         for (size_t ev = 0; ev < im->nevents; ev++)
             apply_event(c, &im->events[ev]);
     }
-    /* The backend's current attributes are the last ones the program gave;
-     * the lit draw went through arrays and did not touch them. */
-    c->gl.Color4fv(s->color);
-    c->gl.Normal3fv(s->normal);
-    c->gl.TexCoord4fv(s->texcoord[0]);
+    give_current(c);
     lgl_imm_attribs_end(c);
     if (s->color_material) {
         lgl_state_apply_color_material(s, s->color);

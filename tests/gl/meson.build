@@ -64,6 +64,8 @@ test('phong-env', test_phong_gl, args: ['phong'], suite: 'gl', env: ['LITGL_SPEC
 # src/backend/emit.c): every way the program sees array state sees its own.
 test('lent_arrays', executable('test_lent_arrays', 'test_lent_arrays.c', link_with: gl_harness,
   dependencies: gl_test_deps), suite: 'gl', timeout: 300)
+# The backend's current values after lit blocks, not given again while it has them (issue 12).
+test('current_after_blocks', executable('test_current_after_blocks', 'test_current_after_blocks.c', link_with: gl_harness, dependencies: gl_test_deps), suite: 'gl')
 
 # Every exported command inside a display list being compiled, on OSMesa
 # alone, under litgl and under LITGL_BYPASS: the same errors at once, at
