@@ -124,7 +124,8 @@ static int vertex_of_size(int op, int size)
 static void gen_begin_block(fz_gen *g)
 {
     fz_call *c = fz_push(g, OP_BEGIN);
-    c->i[0] = FZ_ENUM(g, prim_modes);
+    /* c goes stale at the next push (the calls array grows). */
+    const GLenum mode = (GLenum)(c->i[0] = FZ_ENUM(g, prim_modes));
     g->maybe_begin = true;
     int n = fz_chance(g, 20) ? fz_below(g, 4) : fz_below(g, 41);
     int vertices = 0;
@@ -140,7 +141,7 @@ static void gen_begin_block(fz_gen *g)
              * GL_INVALID_OPERATION (fuzz-run seeds 2 and 20, reported). */
             fz_gen_attribute(g);
             fz_call *last = &g->s->call[g->s->n - 1];
-            if (!fz_is_vertex(last->op) && g->list_called && mid_primitive((GLenum)c->i[0], vertices)) {
+            if (!fz_is_vertex(last->op) && g->list_called && mid_primitive(mode, vertices)) {
                 /* Mesa 22.3.6 alone crashes in glEndList when a list call
                  * was compiled earlier in the list and an attribute new to
                  * the list's vertex format comes in the middle of a
