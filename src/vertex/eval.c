@@ -307,6 +307,11 @@ void lgl_vertex_eval_point(lgl_context *c, int dims, GLint i, GLint j)
  * never ends). */
 void lgl_vertex_eval_mesh(lgl_context *c, int dims, GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2)
 {
+    /* Outside glBegin/glEnd the maps, grids and enables may have changed
+     * since the last block read them (seed 14: a surface map enabled after
+     * a block that evaluated a curve made no mesh). */
+    if (c->imm.eval)
+        c->imm.eval->valid = false;
     lgl_eval_maps *e = maps(c);
     if (!e)
         return;

@@ -54,3 +54,11 @@ foreach v : [['', [litgl_dep, osmesa_dep], []], ['-mesa', [osmesa_dep], ['-DMESA
       c_args: v[2]),
     suite: 'fuzz', timeout: 60)
 endforeach
+
+# Feedback differences the fuzzer found (test_feedback_found.c), and the
+# same program on OSMesa alone.
+foreach v : [['', [litgl_dep, osmesa_dep, m_dep]], ['-mesa', [osmesa_dep, m_dep]]]
+  test('fuzz-feedback-found' + v[0],
+    executable('fuzz-test-feedback-found' + v[0], files('test_feedback_found.c'), dependencies: v[1]),
+    suite: 'fuzz', timeout: 60)
+endforeach

@@ -1,0 +1,119 @@
+/* Feedback differences the fuzzer found (tests/fuzz/README.md), each as a
+ * short scenario with what GL and Mesa 22.3.6 feed back.  Built twice:
+ * linked to litgl (fuzz-feedback-found) and to OSMesa alone
+ * (fuzz-feedback-found-mesa, which shows the expected values are Mesa's). */
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <GL/osmesa.h>
+#include <math.h>
+#include <stdbool.h>
+#include <stdio.h>
+#include <string.h>
+
+enum { FEEDBACK_MAX = 512 };
+
+static GLfloat feedback[FEEDBACK_MAX];
+static int failures;
+
+typedef void (*scenario)(void);
+
+/* The scenario in a fresh 16x16 context, feeding back with GL_3D (x, y, z
+ * per vertex); returns glRenderMode's count. */
+static GLint run(scenario fn, GLenum type)
+{
+    static unsigned char pixels[16 * 16 * 4];
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+    if (!ctx || !OSMesaMakeCurrent(ctx, pixels, GL_UNSIGNED_BYTE, 16, 16)) {
+        fprintf(stderr, "no OSMesa context\n");
+        failures++;
+        return -2;
+    }
+    memset(feedback, 0, sizeof feedback);
+    glFeedbackBuffer(FEEDBACK_MAX, type, feedback);
+    glRenderMode(GL_FEEDBACK);
+    fn();
+    GLint n = glRenderMode(GL_RENDER);
+    GLenum e = glGetError();
+    if (e) {
+        fprintf(stderr, "  error 0x%x\n", e);
+        n = -3;
+    }
+    OSMesaMakeCurrent(NULL, NULL, GL_UNSIGNED_BYTE, 0, 0);
+    OSMesaDestroyContext(ctx);
+    return n;
+}
+
+static void expect(const char *name, bool ok, const char *what)
+{
+    if (ok) {
+        printf("ok %s\n", name);
+        return;
+    }
+    failures++;
+    fprintf(stderr, "FAIL %s: %s\n", name, what);
+}
+
+/* ---- evaluator meshes after a block (seed 14) ---- */
+
+/* Lit (litgl evaluates), a glBegin/glEnd that evaluates a curve, then a
+ * surface map enabled (its initial map: one control point at the origin)
+ * and a new grid: glEvalMesh2 makes a point per grid point.  litgl kept
+ * the maps it had read for the block and made none. */
+static void mesh2_after_block(void)
+{
+    glEnable(GL_LIGHTING);
+    glEnable(GL_MAP1_VERTEX_3);
+    glBegin(GL_POINTS);
+    glEvalCoord1f(0.5f);
+    glEnd();
+    glDisable(GL_MAP1_VERTEX_3);
+    glEnable(GL_MAP2_VERTEX_3);
+    glMapGrid2f(2, 0, 1, 1, 0, 1);
+    glEvalMesh2(GL_POINT, 0, 2, 0, 1);
+}
+
+/* The curve's grid changed after a block: 4 segments, u = 0, 1/4, .. 1
+ * over a line from x = -1 to 1. */
+static const GLfloat line[2][3] = {{-1, 0, 0}, {1, 0, 0}};
+static void mesh1_new_grid(void)
+{
+    glEnable(GL_LIGHTING);
+    glMap1f(GL_MAP1_VERTEX_3, 0, 1, 3, 2, &line[0][0]);
+    glEnable(GL_MAP1_VERTEX_3);
+    glMapGrid1f(2, 0, 1);
+    glBegin(GL_POINTS);
+    glEvalPoint1(1);
+    glEnd();
+    glMapGrid1f(4, 0, 1);
+    glEvalMesh1(GL_POINT, 0, 4);
+}
+
+static void check_eval_meshes(void)
+{
+    /* 1 point from the block, 6 from the mesh: token and x, y, z each. */
+    GLint n = run(mesh2_after_block, GL_3D);
+    expect("mesh2-after-block", n == 7 * 4, "expected 28 values");
+    if (n != 7 * 4)
+        fprintf(stderr, "  got %d\n", n);
+    n = run(mesh1_new_grid, GL_3D);
+    /* 1 + 5 points, the mesh's at window x = 16 u for u = 0, 1/4, .. 1 */
+    bool ok = n == 6 * 4;
+    for (int k = 0; ok && k < 5; k++)
+        ok = feedback[4 + 4 * k] == GL_POINT_TOKEN && fabsf(feedback[4 + 4 * k + 1] - 4.0f * (float)k) < 1e-3f;
+    expect("mesh1-new-grid", ok, "expected 6 points, the mesh's at x = 0, 4, 8, 12, 16");
+    if (!ok) {
+        fprintf(stderr, "  got %d:", n);
+        for (int k = 0; k < n && k < 32; k++)
+            fprintf(stderr, " %g", feedback[k]);
+        fprintf(stderr, "\n");
+    }
+}
+
+int main(void)
+{
+    check_eval_meshes();
+    if (failures)
+        fprintf(stderr, "%d failures\n", failures);
+    return failures ? 1 : 0;
+}
