@@ -241,6 +241,11 @@ void fz_execute(const fz_seq *s, const unsigned char *keep, FILE *obs, FILE *emi
         return;
     }
     static unsigned char pixels[FZ_W * FZ_H * 4];
+    /* As a fresh process has them, also for the second sequence of a
+     * batch (the whole feedback and selection buffers are observed). */
+    memset(pixels, 0, sizeof pixels);
+    memset(fz_feedback, 0, sizeof fz_feedback);
+    memset(fz_select, 0, sizeof fz_select);
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
     if (!ctx || !OSMesaMakeCurrent(ctx, pixels, GL_UNSIGNED_BYTE, FZ_W, FZ_H)) {
         fprintf(stderr, "fuzz: no OSMesa context\n");
@@ -254,6 +259,7 @@ void fz_execute(const fz_seq *s, const unsigned char *keep, FILE *obs, FILE *emi
     fz_x x = {obs, NULL, 0};
     bool profile = getenv("FUZZ_PROFILE") != NULL, trace = getenv("FUZZ_TRACE") != NULL;
     static double spent[OP_COUNT];
+    memset(spent, 0, sizeof spent);
     for (size_t k = 0; k < s->n; k++) {
         if (keep && !keep[k])
             continue;

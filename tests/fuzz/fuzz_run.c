@@ -3,6 +3,7 @@
  *
  *   fuzz-run [--seed S] [--calls N] [--per-sequence M] [--out DIR]
  *            [--timeout SECONDS] [--minimize-seconds T] [--no-minimize]
+ *            [--batch B]
  *   fuzz-run --mesa-failure SEED [--per-sequence M] [--out DIR]
  *
  * Sequence k (0, 1, ...) has seed S + k and M calls, until N calls have
@@ -10,7 +11,10 @@
  * skipped and counted; litgl crashing, a sanitizer report, a timeout, or
  * an error code, query, feedback buffer or framebuffer unlike Mesa's is a
  * failure: its reproducer goes to DIR/fuzz-SEED.c.  --mesa-failure
- * minimizes what Mesa alone fails on instead (DIR/mesa-SEED.c).  The
+ * minimizes what Mesa alone fails on instead (DIR/mesa-SEED.c).  B
+ * sequences (25; 1: each alone) run in one process of each executor
+ * (batch.c); a crash, timeout or sanitizer report there, and a difference
+ * to minimize, is judged again alone.  The
  * children run on softpipe without LLVM unless GALLIUM_DRIVER or
  * DRAW_USE_LLVM say otherwise. */
 #define _DEFAULT_SOURCE
@@ -28,6 +32,9 @@
 #include <unistd.h>
 
 #include "fuzz.h"
+
+/* The most sequences one batch runs (--batch). */
+enum { BATCH_LIMIT = 256 };
 
 const char *fz_verdict_name(enum fz_verdict v)
 {
@@ -89,6 +96,15 @@ static void write_keep(const char *path, const unsigned char *keep, size_t n)
     fclose(f);
 }
 
+bool fz_sanitizer_report(const char *err_path)
+{
+    /* Reports, not ASan's warning that an absurd allocation failed (with
+     * allocator_may_return_null the GL answers GL_OUT_OF_MEMORY). */
+    static const char *const reports[] = {"ERROR: AddressSanitizer", "ERROR: LeakSanitizer", "runtime error:",
+                                          "UndefinedBehaviorSanitizer"};
+    return file_mentions(err_path, reports, 4);
+}
+
 /* Run one executor; returns its verdict on its own (pass, crash,
  * sanitizer report, timeout). */
 static enum fz_verdict run_one(const fz_runner *r, const char *exe, unsigned long long seed, size_t calls,
@@ -114,11 +130,7 @@ static enum fz_verdict run_one(const fz_runner *r, const char *exe, unsigned lon
     int status;
     while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
         ;
-    /* Reports, not ASan's warning that an absurd allocation failed (with
-     * allocator_may_return_null the GL answers GL_OUT_OF_MEMORY). */
-    static const char *const reports[] = {"ERROR: AddressSanitizer", "ERROR: LeakSanitizer", "runtime error:",
-                                          "UndefinedBehaviorSanitizer"};
-    if (file_mentions(err, reports, 4)) {
+    if (fz_sanitizer_report(err)) {
         snprintf(why, why_size, "sanitizer report (see %s)", err);
         return FZ_SANITIZER;
     }
@@ -166,8 +178,7 @@ static bool values_match(int kind, double a, double b)
     }
 }
 
-/* Compare the observation files; 0 when they agree, else the message. */
-static int compare_obs(const char *mesa_path, const char *litgl_path, fz_result *res)
+int fz_compare_obs(const char *mesa_path, const char *litgl_path, fz_result *res)
 {
     obs_file m = {fopen(mesa_path, "rb"), {0}, NULL}, l = {fopen(litgl_path, "rb"), {0}, NULL};
     int differ = 0;
@@ -227,7 +238,7 @@ fz_result fz_check(const fz_runner *r, unsigned long long seed, size_t calls, co
         snprintf(res.message, sizeof res.message, "litgl: %s", why);
         return res;
     }
-    if (compare_obs(mobs, lobs, &res))
+    if (fz_compare_obs(mobs, lobs, &res))
         res.verdict = FZ_DIFFERENCE;
     return res;
 }
@@ -266,9 +277,38 @@ static void find_executors(fz_runner *r, const char *argv0)
         snprintf(r->mesa, sizeof r->mesa, "%s/fuzz-exec-mesa", self);
 }
 
+/* Count and report a sequence's verdict; minimize a failure. */
+static void judge(const fz_runner *r, unsigned long long s, size_t calls, const fz_result *res, const char *out,
+                  int minimize_seconds, unsigned long long *skipped, unsigned long long *failures)
+{
+    if (res->verdict == FZ_SKIP) {
+        (*skipped)++;
+        fprintf(stderr, "fuzz-run: seed %llu skipped: %s\n", s, res->message);
+        return;
+    }
+    if (res->verdict == FZ_PASS)
+        return;
+    (*failures)++;
+    fprintf(stderr, "fuzz-run: seed %llu (%zu calls): %s: %s\n", s, calls, fz_verdict_name(res->verdict),
+            res->message);
+    char err[PATH_MAX + 16];
+    snprintf(err, sizeof err, "%s/litgl.err", r->tmp);
+    show_file_head(err, 40);
+    mkdir(out, 0777);
+    char repro[PATH_MAX + 64];
+    snprintf(repro, sizeof repro, "%s/fuzz-%llu.c", out, s);
+    if (minimize_seconds > 0) {
+        fz_seq seq;
+        fz_generate(&seq, s, calls);
+        size_t kept = fz_minimize(r, s, calls, seq.n, res, minimize_seconds, repro);
+        fprintf(stderr, "fuzz-run: seed %llu minimized to %zu of %zu calls: %s\n", s, kept, seq.n, repro);
+        fz_seq_free(&seq);
+    }
+}
+
 int main(int argc, char **argv)
 {
-    unsigned long long seed = 1, total = 100000, per = 4000;
+    unsigned long long seed = 1, total = 100000, per = 4000, batch = 25;
     const char *out = "fuzz-failures";
     int minimize_seconds = 600;
     long long mesa_failure_seed = -1;
@@ -297,11 +337,13 @@ int main(int argc, char **argv)
             r.timeout = atoi(v);
         else if (!strcmp(a, "--mesa-failure"))
             mesa_failure_seed = strtoll(v, NULL, 0);
+        else if (!strcmp(a, "--batch"))
+            batch = strtoull(v, NULL, 0) < BATCH_LIMIT ? strtoull(v, NULL, 0) : BATCH_LIMIT;
         else if (!strcmp(a, "--minimize-seconds"))
             minimize_seconds = atoi(v);
         else {
             fprintf(stderr, "usage: fuzz-run [--seed S] [--calls N] [--per-sequence M] [--out DIR] "
-                            "[--timeout SECONDS] [--minimize-seconds T] [--no-minimize]\n");
+                            "[--timeout SECONDS] [--minimize-seconds T] [--no-minimize] [--batch B]\n");
             return 2;
         }
     }
@@ -329,34 +371,27 @@ int main(int argc, char **argv)
     }
     struct timespec t0, t1;
     clock_gettime(CLOCK_MONOTONIC, &t0);
-    unsigned long long done = 0, sequences = 0, skipped = 0, failures = 0;
-    for (unsigned long long s = seed; done < total; s++) {
-        size_t calls = (size_t)(total - done < per ? total - done : per);
-        fz_result res = fz_check(&r, s, calls, NULL, 0);
-        sequences++;
-        done += calls;
-        if (res.verdict == FZ_SKIP) {
-            skipped++;
-            fprintf(stderr, "fuzz-run: seed %llu skipped: %s\n", s, res.message);
-            continue;
+    unsigned long long done = 0, sequences = 0, skipped = 0, failures = 0, batch_only = 0;
+    fz_result results[BATCH_LIMIT];
+    bool only[BATCH_LIMIT];
+    for (unsigned long long s = seed; done < total;) {
+        size_t calls = (size_t)(total - done < per ? total - done : per), count = 1;
+        if (batch > 1 && calls == per) {
+            unsigned long long whole = (total - done) / per;
+            count = (size_t)(whole < batch ? whole : batch);
+            fz_check_batch(&r, s, count, calls, minimize_seconds > 0, results, only);
+        } else {
+            results[0] = fz_check(&r, s, calls, NULL, 0);
+            only[0] = false;
         }
-        if (res.verdict == FZ_PASS)
-            continue;
-        failures++;
-        fprintf(stderr, "fuzz-run: seed %llu (%zu calls): %s: %s\n", s, calls, fz_verdict_name(res.verdict),
-                res.message);
-        char err[PATH_MAX + 16];
-        snprintf(err, sizeof err, "%s/litgl.err", r.tmp);
-        show_file_head(err, 40);
-        mkdir(out, 0777);
-        char repro[PATH_MAX + 64];
-        snprintf(repro, sizeof repro, "%s/fuzz-%llu.c", out, s);
-        if (minimize_seconds > 0) {
-            fz_seq seq;
-            fz_generate(&seq, s, calls);
-            size_t kept = fz_minimize(&r, s, calls, seq.n, &res, minimize_seconds, repro);
-            fprintf(stderr, "fuzz-run: seed %llu minimized to %zu of %zu calls: %s\n", s, kept, seq.n, repro);
-            fz_seq_free(&seq);
+        for (size_t k = 0; k < count; k++, s++) {
+            sequences++;
+            done += calls;
+            if (only[k]) {
+                batch_only++;
+                fprintf(stderr, "fuzz-run: seed %llu failed in a batch only (passes in processes of its own)\n", s);
+            }
+            judge(&r, s, calls, &results[k], out, minimize_seconds, &skipped, &failures);
         }
     }
     clock_gettime(CLOCK_MONOTONIC, &t1);
@@ -364,6 +399,8 @@ int main(int argc, char **argv)
     printf("fuzz-run: seeds %llu..%llu, %llu sequences, %llu calls, %llu skipped (Mesa alone failed), "
            "%llu failures, %.1f s\n",
            seed, seed + sequences - 1, sequences, done, skipped, failures, secs);
+    if (batch_only)
+        printf("fuzz-run: %llu sequences failed in a batch only\n", batch_only);
     char cmd[PATH_MAX + 32];
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", r.tmp);
     if (system(cmd) != 0)

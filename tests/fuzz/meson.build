@@ -11,7 +11,7 @@ fuzz_exec_litgl = executable('fuzz-exec-litgl', fuzz_sources,
 fuzz_exec_mesa = executable('fuzz-exec-mesa', fuzz_sources,
   dependencies: [osmesa_dep, m_dep])
 # The driver links the generator (no GL) to know a sequence's length.
-fuzz_run = executable('fuzz-run', files('fuzz_run.c', 'minimize.c', 'names.c', 'gen.c', 'gen_arrays.c', 'gen_blocks.c'),
+fuzz_run = executable('fuzz-run', files('fuzz_run.c', 'batch.c', 'minimize.c', 'names.c', 'gen.c', 'gen_arrays.c', 'gen_blocks.c'),
   c_args: ['-DFUZZ_ASAN_SUPP="' + meson.project_source_root() / 'tests' / 'asan.supp' + '"'],
   dependencies: [osmesa_dep.partial_dependency(compile_args: true, includes: true), m_dep])
 

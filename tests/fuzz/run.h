@@ -25,6 +25,19 @@ typedef struct fz_result {
 fz_result fz_check(const fz_runner *r, unsigned long long seed, size_t calls, const unsigned char *keep, size_t n);
 const char *fz_verdict_name(enum fz_verdict v);
 
+/* Judge the sequences of seeds first .. first+count-1 (calls each) with
+ * one process per executor for all of them (batch.c); out[k] is seed
+ * first+k's verdict: fz_check's for a crash, timeout or sanitizer report
+ * in the batch (and for a difference with confirm), and batch_only[k] says
+ * the batch failed a sequence that passes on its own.  Returns how many
+ * were judged again. */
+size_t fz_check_batch(const fz_runner *r, unsigned long long first, size_t count, size_t calls, bool confirm,
+                      fz_result *out, bool *batch_only);
+/* An executor's stderr holds a sanitizer report. */
+bool fz_sanitizer_report(const char *err_path);
+/* 0 when the observation files agree, else 1 with res's call and message. */
+int fz_compare_obs(const char *mesa_path, const char *litgl_path, fz_result *res);
+
 /* Shrink a failing sequence (delta debugging over its calls) while it
  * fails the same way, for at most `seconds`; write the C reproducer to
  * out_c.  Returns the calls kept. */
