@@ -59,7 +59,7 @@ static void flush_full_piece(lgl_context *c);
  * backend draws it as it draws its own list's quads when the vertices go
  * into a list of its own (a name it hands out, in a namespace the program
  * does not reach while litgl owns lists). */
-static void backend_list_begin(lgl_context *c)
+static void backend_list_begin(lgl_context *c, bool execute)
 {
     lgl_immediate *im = &c->imm;
     const lgl_gl_table *gl = &c->gl;
@@ -67,8 +67,9 @@ static void backend_list_begin(lgl_context *c)
         im->backend_list = gl->GenLists(1);
     if (!im->backend_list)
         return;
-    gl->NewList(im->backend_list, GL_COMPILE);
+    gl->NewList(im->backend_list, execute ? GL_COMPILE_AND_EXECUTE : GL_COMPILE);
     im->in_backend_list = true;
+    im->backend_list_executes = execute;
 }
 
 void lgl_vertex_begin(lgl_context *c, GLenum mode)
@@ -93,8 +94,11 @@ void lgl_vertex_begin(lgl_context *c, GLenum mode)
          * the commands run at once (src/dlist/cae_window.h); compiling the
          * block into a list of its own keeps the backend outside too. */
         bool cae = c->dl.compiling && c->dl.execute && !c->bypass;
+        /* The program's GL_COMPILE_AND_EXECUTE block into one of the
+         * backend's own too: it runs the block as it runs the program's
+         * own (cae_current_values). */
         if ((im->from_list && mode == GL_QUADS) || cae)
-            backend_list_begin(c);
+            backend_list_begin(c, cae && !im->from_list);
         c->gl.Begin(mode);
     }
 }
@@ -297,6 +301,38 @@ static void flush_full_piece(lgl_context *c)
     im->nevents = 0;
 }
 
+/* Mesa runs a GL_COMPILE_AND_EXECUTE list's glBegin/glEnd block by
+ * replaying the vertices it stored (vbo loopback), so the current values
+ * it leaves are those of the last vertex it replays: the block's last
+ * vertex, an attribute given after it being stored but not replayed, and
+ * for GL_LINE_LOOP the first, which Mesa appends to draw the loop as a
+ * strip (seed 400042; fuzz-feedback-found cae-*).  GL would leave the
+ * last values given, as the same list does when called later.  A lit
+ * block's rows hold each vertex's values. */
+static void cae_current_values(lgl_context *c)
+{
+    lgl_immediate *im = &c->imm;
+    lgl_state *s = &c->st;
+    size_t i = im->mode == GL_LINE_LOOP ? 0 : im->count - 1;
+    memcpy(s->normal, im->nrm + 3 * i, 3 * sizeof(float));
+    memcpy(s->color, im->col + 4 * i, 4 * sizeof(float));
+    memcpy(s->texcoord[0], im->tex + 4 * i, 4 * sizeof(float));
+    for (int u = 1; u < LGL_MAX_TEXTURE_UNITS; u++)
+        if ((im->varied & (1u << u)) && im->texn[u])
+            memcpy(s->texcoord[u], im->texn[u] + 4 * i, 4 * sizeof(float));
+}
+
+/* An unlit block the backend ran from a list of its own compiled with
+ * GL_COMPILE_AND_EXECUTE: litgl's copies of the current values follow
+ * what that left (they light the next lit vertices). */
+static void read_back_current(lgl_context *c)
+{
+    lgl_state *s = &c->st;
+    c->gl.GetFloatv(GL_CURRENT_NORMAL, s->normal);
+    c->gl.GetFloatv(GL_CURRENT_COLOR, s->color);
+    c->gl.GetFloatv(GL_CURRENT_TEXTURE_COORDS, s->texcoord[s->active_texture]);
+}
+
 void lgl_vertex_end(lgl_context *c)
 {
     lgl_immediate *im = &c->imm;
@@ -307,7 +343,10 @@ void lgl_vertex_end(lgl_context *c)
         c->gl.End();
         if (im->in_backend_list) {
             c->gl.EndList();
-            c->gl.CallList(im->backend_list);
+            if (im->backend_list_executes)
+                read_back_current(c);
+            else
+                c->gl.CallList(im->backend_list);
             im->in_backend_list = false;
         }
         atomic_fetch_add(&lgl_statistics.forwarded_draws, 1);
@@ -316,6 +355,8 @@ void lgl_vertex_end(lgl_context *c)
     im->buffering = false;
     if (im->count > 0) {
         light_and_emit(c);
+        if (c->dl.compiling && c->dl.execute && !c->bypass && !im->from_list)
+            cae_current_values(c);
     } else {
         for (size_t ev = 0; ev < im->nevents; ev++)
             apply_event(c, &im->events[ev]);

@@ -102,6 +102,7 @@ typedef struct lgl_immediate {
      * backend's own (compiled, then called at glEnd), for the same split. */
     GLuint backend_list;
     bool in_backend_list;
+    bool backend_list_executes; /* compiled with GL_COMPILE_AND_EXECUTE */
 } lgl_immediate;
 
 /* Reusable buffers for one lit draw. */

@@ -18,8 +18,8 @@ static int failures;
 
 typedef void (*scenario)(void);
 
-/* The scenario in a fresh 16x16 context, feeding back with GL_3D (x, y, z
- * per vertex); returns glRenderMode's count. */
+/* The scenario in a fresh 16x16 context, feeding back with type (0: none,
+ * the scenario does); returns glRenderMode's count. */
 static GLint run(scenario fn, GLenum type)
 {
     static unsigned char pixels[16 * 16 * 4];
@@ -30,8 +30,10 @@ static GLint run(scenario fn, GLenum type)
         return -2;
     }
     memset(feedback, 0, sizeof feedback);
-    glFeedbackBuffer(FEEDBACK_MAX, type, feedback);
-    glRenderMode(GL_FEEDBACK);
+    if (type) {
+        glFeedbackBuffer(FEEDBACK_MAX, type, feedback);
+        glRenderMode(GL_FEEDBACK);
+    }
     fn();
     GLint n = glRenderMode(GL_RENDER);
     GLenum e = glGetError();
@@ -110,9 +112,129 @@ static void check_eval_meshes(void)
     }
 }
 
+/* ---- current values after a GL_COMPILE_AND_EXECUTE block (seed 400042) ---- */
+
+/* Mesa runs a GL_COMPILE_AND_EXECUTE list's block by replaying its stored
+ * vertices when it closes the vertex list (vbo loopback), so afterwards
+ * the current attributes are those of the last vertex it replays: the
+ * block's last vertex (an attribute after it, before glEnd, is not
+ * replayed), and for GL_LINE_LOOP the first one, which Mesa appends to
+ * draw the loop as a strip.  (Called later, the list sets the last values
+ * given.)  The point fed back after the list carries the current texture
+ * coordinates. */
+static GLfloat after_color[4], after_tex[4], point_tex[4];
+static GLint fed;
+static bool lit;
+
+static void after_list(void)
+{
+    glGetFloatv(GL_CURRENT_COLOR, after_color);
+    glGetFloatv(GL_CURRENT_TEXTURE_COORDS, after_tex);
+    memset(feedback, 0, sizeof feedback);
+    glFeedbackBuffer(FEEDBACK_MAX, GL_3D_COLOR_TEXTURE, feedback);
+    glRenderMode(GL_FEEDBACK);
+    glBegin(GL_POINTS);
+    glVertex2f(0, 0);
+    glEnd();
+    fed = glRenderMode(GL_RENDER);
+    /* token, x y z, r g b a, s t r q */
+    memcpy(point_tex, feedback + 8, sizeof point_tex);
+}
+
+static void start(void)
+{
+    if (lit) {
+        glEnable(GL_LIGHTING);
+        glEnable(GL_LIGHT0);
+    }
+    glColor3f(0, 0, 0);
+    glTexCoord2f(9, 9);
+}
+
+static void line_loop_cae(void)
+{
+    start();
+    glNewList(1, GL_COMPILE_AND_EXECUTE);
+    glBegin(GL_LINE_LOOP);
+    glColor3f(1, 0, 0);
+    glTexCoord2f(1, 1);
+    glVertex2f(0, 0);
+    glColor3f(0, 1, 0);
+    glTexCoord2f(2, 2);
+    glVertex2f(1, 0);
+    glColor3f(0, 0, 1);
+    glTexCoord2f(3, 3);
+    glVertex2f(1, 1);
+    glEnd();
+    glEndList();
+    after_list();
+}
+
+static void trailing_cae(void)
+{
+    start();
+    glNewList(1, GL_COMPILE_AND_EXECUTE);
+    glBegin(GL_LINES);
+    glColor3f(1, 0, 0);
+    glTexCoord2f(1, 1);
+    glVertex2f(0, 0);
+    glColor3f(0, 1, 0);
+    glTexCoord2f(2, 2);
+    glVertex2f(1, 0);
+    glColor3f(1, 1, 0);
+    glTexCoord2f(3, 3);
+    glEnd();
+    glEndList();
+    after_list();
+}
+
+/* The same loop compiled, then called: the last values given. */
+static void line_loop_called(void)
+{
+    start();
+    glNewList(1, GL_COMPILE);
+    glBegin(GL_LINE_LOOP);
+    glColor3f(1, 0, 0);
+    glTexCoord2f(1, 1);
+    glVertex2f(0, 0);
+    glColor3f(0, 0, 1);
+    glTexCoord2f(3, 3);
+    glVertex2f(1, 1);
+    glEnd();
+    glEndList();
+    glCallList(1);
+    after_list();
+}
+
+static void check_current(const char *name, scenario fn, const GLfloat color[3], GLfloat s)
+{
+    char full[96];
+    snprintf(full, sizeof full, "%s-%s", name, lit ? "lit" : "unlit");
+    GLint n = run(fn, 0);
+    bool ok = n >= 0 && fed == 12 && after_tex[0] == s && after_tex[1] == s && point_tex[0] == s &&
+              after_color[0] == color[0] && after_color[1] == color[1] && after_color[2] == color[2];
+    expect(full, ok, "current colour, texture coordinates and the fed back point's s unlike Mesa's");
+    if (!ok)
+        fprintf(stderr, "  got colour %g %g %g, s %g %g, fed %d s %g (expected %g %g %g, s %g)\n", after_color[0],
+                after_color[1], after_color[2], after_tex[0], after_tex[1], fed, point_tex[0], color[0], color[1],
+                color[2], s);
+}
+
+static void check_cae_current(void)
+{
+    static const GLfloat red[3] = {1, 0, 0}, green[3] = {0, 1, 0}, blue[3] = {0, 0, 1};
+    for (int l = 0; l < 2; l++) {
+        lit = l;
+        check_current("cae-line-loop", line_loop_cae, red, 1);
+        check_current("cae-trailing-attribute", trailing_cae, green, 2);
+        check_current("called-line-loop", line_loop_called, blue, 3);
+    }
+}
+
 int main(void)
 {
     check_eval_meshes();
+    check_cae_current();
     if (failures)
         fprintf(stderr, "%d failures\n", failures);
     return failures ? 1 : 0;
