@@ -136,9 +136,14 @@ static bool material(lgl_context *c, GLenum face, GLenum pname, const double *v)
         return false; /* forwarded when the primitive is drawn */
     }
     GLenum err = lgl_state_material(s, face, pname, v);
-    if (err == GL_NO_ERROR)
-        return lgl_backend_material_forward(c);
-    return lgl_api_settle(c, err);
+    if (err != GL_NO_ERROR)
+        return lgl_api_settle(c, err);
+    bool backend_reads = lgl_backend_material_forward(c);
+    /* Inside an unlit glBegin the backend builds the vertices, and a
+     * glMaterial is one of their attributes: without it Mesa's
+     * glEvalCoord, which copies a saved vertex back in a grown layout,
+     * put another attribute into the texture coordinates (seed 4). */
+    return backend_reads || s->in_begin;
 }
 
 void lgl_h_glMaterialfv(GLenum face, GLenum pname, const GLfloat *params)

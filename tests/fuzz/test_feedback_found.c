@@ -231,10 +231,42 @@ static void check_cae_current(void)
     }
 }
 
+/* ---- an evaluation inside an unlit glBegin after a glMaterial (seed 4) ---- */
+
+/* An evaluation changes no current value.  Mesa's glEvalCoord saves the
+ * current vertex, evaluates (a map new to the vertex grows its layout)
+ * and copies the saved vertex back in the new layout: what lands in the
+ * texture coordinates depends on the attributes the block has, and a
+ * glMaterial is one of them.  litgl kept glMaterial from the backend
+ * (which does not light), so there the fog coordinate came back as the
+ * texture coordinate. */
+static GLfloat eval_tex[4];
+static void eval_after_material(void)
+{
+    glFogCoordf(0.25f);
+    glEnable(GL_MAP1_TEXTURE_COORD_1);
+    glBegin(GL_LINE_STRIP);
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 91);
+    glEvalCoord1f(0.5f);
+    glNormal3b(-94, 4, -112);
+    glEnd();
+    glGetFloatv(GL_CURRENT_TEXTURE_COORDS, eval_tex);
+}
+
+static void check_eval_in_begin(void)
+{
+    run(eval_after_material, 0);
+    bool ok = eval_tex[0] == 0 && eval_tex[1] == 0 && eval_tex[2] == 0 && eval_tex[3] == 1;
+    expect("eval-after-material", ok, "expected texture coordinates 0 0 0 1");
+    if (!ok)
+        fprintf(stderr, "  got %g %g %g %g\n", eval_tex[0], eval_tex[1], eval_tex[2], eval_tex[3]);
+}
+
 int main(void)
 {
     check_eval_meshes();
     check_cae_current();
+    check_eval_in_begin();
     if (failures)
         fprintf(stderr, "%d failures\n", failures);
     return failures ? 1 : 0;
