@@ -132,6 +132,7 @@ static void gen_begin_block(fz_gen *g)
     /* the attribute commands a list's block had before its first vertex */
     uint64_t before_first[(OP_COUNT + 63) / 64] = {0};
     int position_size = 0; /* the most components a vertex of a list's block had */
+    bool material = false; /* a glMaterial in this block */
     for (int k = 0; k < n; k++) {
         int r = fz_below(g, 100);
         if (g->maybe_list) {
@@ -177,16 +178,27 @@ static void gen_begin_block(fz_gen *g)
             vertices += fz_is_vertex(g->s->call[g->s->n - 1].op);
             continue;
         }
-        if (r < 75)
+        if (r < 75) {
             fz_gen_attribute(g);
-        else if (r < 83 && fz_arrays_drawable(g)) {
+            int op = g->s->call[g->s->n - 1].op;
+            material = material || op == OP_MATERIALF || op == OP_MATERIALFV;
+        } else if (r < 83 && fz_arrays_drawable(g)) {
             c = fz_push(g, OP_ARRAYELEMENT);
             c->i[0] = fz_chance(g, 97) ? fz_below(g, g->cap) : -1;
-        } else if (r < 88 && !g->maybe_list && !g->in_feedback)
+        } else if (r < 88 && !g->maybe_list && !g->in_feedback) {
             /* Mesa 22.3.6 alone crashes in glEndList on a list holding
              * glEvalPoint between glBegin and glEnd, then a glCallList
              * (fuzz-run --mesa-failure 4): none there in lists. */
             gen_eval_point(g);
+            /* After a glMaterial in the block, Mesa's glEvalCoord copies
+             * its saved vertex back in a grown layout and a material value
+             * lands in the current texture coordinates
+             * (found/eval-after-material-seed4.c): none there either, the
+             * random stream left as it was (the seeds keep their
+             * sequences otherwise). */
+            if (material)
+                g->s->n--;
+        }
         else if (r < 90 && !g->maybe_list)
             /* Mesa 22.3.6 alone crashes in glEndList after a list call
              * between glBegin and glEnd compiled with GL_COMPILE_AND_EXECUTE
