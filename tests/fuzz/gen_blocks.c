@@ -124,13 +124,15 @@ static int vertex_of_size(int op, int size)
 static void gen_begin_block(fz_gen *g)
 {
     fz_call *c = fz_push(g, OP_BEGIN);
-    c->i[0] = FZ_ENUM(g, prim_modes);
+    /* c goes stale at the next push (the calls array grows). */
+    const GLenum mode = (GLenum)(c->i[0] = FZ_ENUM(g, prim_modes));
     g->maybe_begin = true;
     int n = fz_chance(g, 20) ? fz_below(g, 4) : fz_below(g, 41);
     int vertices = 0;
     /* the attribute commands a list's block had before its first vertex */
     uint64_t before_first[(OP_COUNT + 63) / 64] = {0};
     int position_size = 0; /* the most components a vertex of a list's block had */
+    bool material = false; /* a glMaterial in this block */
     for (int k = 0; k < n; k++) {
         int r = fz_below(g, 100);
         if (g->maybe_list) {
@@ -140,7 +142,7 @@ static void gen_begin_block(fz_gen *g)
              * GL_INVALID_OPERATION (fuzz-run seeds 2 and 20, reported). */
             fz_gen_attribute(g);
             fz_call *last = &g->s->call[g->s->n - 1];
-            if (!fz_is_vertex(last->op) && g->list_called && mid_primitive((GLenum)c->i[0], vertices)) {
+            if (!fz_is_vertex(last->op) && g->list_called && mid_primitive(mode, vertices)) {
                 /* Mesa 22.3.6 alone crashes in glEndList when a list call
                  * was compiled earlier in the list and an attribute new to
                  * the list's vertex format comes in the middle of a
@@ -176,16 +178,27 @@ static void gen_begin_block(fz_gen *g)
             vertices += fz_is_vertex(g->s->call[g->s->n - 1].op);
             continue;
         }
-        if (r < 75)
+        if (r < 75) {
             fz_gen_attribute(g);
-        else if (r < 83 && fz_arrays_drawable(g)) {
+            int op = g->s->call[g->s->n - 1].op;
+            material = material || op == OP_MATERIALF || op == OP_MATERIALFV;
+        } else if (r < 83 && fz_arrays_drawable(g)) {
             c = fz_push(g, OP_ARRAYELEMENT);
             c->i[0] = fz_chance(g, 97) ? fz_below(g, g->cap) : -1;
-        } else if (r < 88 && !g->maybe_list && !g->in_feedback)
+        } else if (r < 88 && !g->maybe_list && !g->in_feedback) {
             /* Mesa 22.3.6 alone crashes in glEndList on a list holding
              * glEvalPoint between glBegin and glEnd, then a glCallList
              * (fuzz-run --mesa-failure 4): none there in lists. */
             gen_eval_point(g);
+            /* After a glMaterial in the block, Mesa's glEvalCoord copies
+             * its saved vertex back in a grown layout and a material value
+             * lands in the current texture coordinates
+             * (found/eval-after-material-seed4.c): none there either, the
+             * random stream left as it was (the seeds keep their
+             * sequences otherwise). */
+            if (material)
+                g->s->n--;
+        }
         else if (r < 90 && !g->maybe_list)
             /* Mesa 22.3.6 alone crashes in glEndList after a list call
              * between glBegin and glEnd compiled with GL_COMPILE_AND_EXECUTE
