@@ -5,7 +5,8 @@
 # the short ones fill the other core to the end; left in definition order,
 # a long test that starts late runs alone at the end of the pass.  The
 # ThreadSanitizer test, not parallel, goes first of all: meson lets every
-# running test finish before one that is not parallel.
+# running test finish before one that is not parallel.  fuzz-open (about
+# a minute), defined last, ended both passes alone before it had one.
 subdir('light')
 subdir('gl')
 subdir('api')

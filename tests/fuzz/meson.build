@@ -35,7 +35,8 @@ test('fuzz-open', fuzz_run,
   depends: [fuzz_exec_litgl, fuzz_exec_mesa],
   suite: 'fuzz',
   should_fail: true,
-  timeout: 600)
+  timeout: 600,
+  priority: 30)
 
 # The bugs the fuzzer found, as regression tests; the same program on
 # OSMesa alone shows that the answers they expect are Mesa's.
