@@ -3,9 +3,12 @@
  * N cubes drawn one glDrawArrays each under their own modelview, or the
  * same cubes transformed on the CPU into one array drawn once with an
  * identity modelview.  Count frame() under callgrind.
- *   bench-batch MODE FRAMES N   (MODE 0 per object, 1 batched)
+ *   bench-batch MODE FRAMES N   (MODE 0 per object, 1 batched, 2 per object
+ *   with the positions in a buffer object: what a list replayed from a
+ *   backend vertex buffer would give llvmpipe)
  * (README, "Small draws": the measurement behind not batching yet). */
 #define _POSIX_C_SOURCE 200809L
+#define GL_GLEXT_PROTOTYPES 1
 #include <GL/osmesa.h>
 #include <GL/gl.h>
 #include <math.h>
@@ -51,8 +54,19 @@ static float mats[20000][16];
 __attribute__((noinline)) static void frame(int mode, int n)
 {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    if (mode == 0) {
-        glVertexPointer(3, GL_FLOAT, 0, cube);
+    if (mode == 2) {
+        static GLuint buffer; /* the cube's positions, once */
+        if (!buffer) {
+            glGenBuffers(1, &buffer);
+            glBindBuffer(GL_ARRAY_BUFFER, buffer);
+            glBufferData(GL_ARRAY_BUFFER, sizeof cube, cube, GL_STATIC_DRAW);
+            glVertexPointer(3, GL_FLOAT, 0, NULL);
+            glBindBuffer(GL_ARRAY_BUFFER, 0);
+        }
+    }
+    if (mode == 0 || mode == 2) {
+        if (mode == 0)
+            glVertexPointer(3, GL_FLOAT, 0, cube);
         for (int i = 0; i < n; i++) {
             glPushMatrix();
             glMultMatrixf(mats[i]);
