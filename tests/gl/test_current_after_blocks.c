@@ -3,10 +3,10 @@
  * again when the backend still has them from the block before
  * (src/vertex/immediate.c, give_current).  Whatever changed the backend's
  * current values in between must make it give them again: a glColor
- * between the blocks, glPopAttrib(GL_CURRENT_BIT), a list's glColor,
- * a lit block between, glArrayElement in an unlit one.  Each case ends two lit blocks with the
- * same colour and then draws an unlit triangle in the current colour, in
- * feedback, by litgl and by Mesa: the same colours. */
+ * between the blocks, glPopAttrib(GL_CURRENT_BIT), a list's glColor, a
+ * lit block between, glArrayElement in an unlit one.  Each case ends two
+ * lit blocks with the same colour and then draws an unlit triangle in the
+ * current colour, in feedback, by litgl and by Mesa: the same colours. */
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
 #include <stdbool.h>
