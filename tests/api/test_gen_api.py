@@ -14,6 +14,7 @@ Usage:
 """
 
 import argparse
+import collections
 import importlib.util
 import os
 import re
@@ -171,11 +172,13 @@ class Generated(unittest.TestCase):
             self.assertNotRegex(self.execs[name[2:]], self.BYPASSED_IN_BEGIN, name)
 
     def test_every_command_exported_once(self):
+        # One pass over the file counts every definition line (a search
+        # per command was quadratic: 20 s of the test's 24).
+        lines = re.findall(r"^GLAPI [^(\n]* (gl\w+)\(.*\)$", self.files["api_entry.c"], re.M)
+        count = collections.Counter(lines)
         for c in self.api.commands:
             self.assertIn(c.name, self.defs)
-            self.assertEqual(len(re.findall(r"^GLAPI .* %s\(.*\)$" % c.name,
-                                            self.files["api_entry.c"],
-                                            re.M)), 1, c.name)
+            self.assertEqual(count[c.name], 1, c.name)
 
     def test_forwarder_guards_null_member(self):
         body = self.execs["ClearColor"]
