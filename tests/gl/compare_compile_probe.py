@@ -42,6 +42,10 @@ def filters(only):
     return (["--only", only] if only else []) + (["--kinds", KINDS] if KINDS else [])
 
 
+# The key of a failure after the last case: sorted after every case.
+AFTER_LAST = 1 << 30
+
+
 def run(probe, env_extra, only, log, fork=False):
     """{case index: (name, kind, answer)} for every case the probe has."""
     # No rasterizer or lighting threads: a context a case is cheap, and a
@@ -66,6 +70,9 @@ def run(probe, env_extra, only, log, fork=False):
         # The case after the last line printed is the one that ended it.
         nxt = next_case(probe, last, only)
         if nxt is None:
+            # Every case answered, then the process failed: a sanitizer's
+            # report at exit (LeakSanitizer's), or a crash tearing down.
+            results[AFTER_LAST] = ("(exit)", "-", "died:" + why)
             break
         results[nxt[0]] = (nxt[1], nxt[2], "died:" + why)
         start = nxt[0] + 1
