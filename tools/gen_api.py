@@ -745,9 +745,12 @@ def entry_point(api, cmd):
             out.append("    if (__builtin_expect(lgl_c->dl.backend_compile_only, 0)) {\n"
                        "        if (lgl_c->gl.%s)\n            %slgl_c->gl.%s(%s);\n        %s\n    }\n"
                        % (cmd.member, ret_prefix(cmd), cmd.member, cmd.arg_list(), ret_nothing(cmd)))
+        # GL_COMPILE_AND_EXECUTE: what goes into Mesa's vertex store runs
+        # when the store is compiled (src/dlist/cae_window.h).
         out.append("    if (__builtin_expect(lgl_c->dl.compiling, 0)) {\n%s"
+                   "        const size_t lgl_mark = lgl_cae_mark(lgl_c);\n"
                    "        %s(%s);\n"
-                   "        if (!lgl_c->dl.execute)\n            %s\n    }\n"
+                   "        if (!lgl_c->dl.execute || lgl_cae_deferred(lgl_c, lgl_mark))\n            %s\n    }\n"
                    % (compile_check(cmd), "lgl_dl_form_" + cmd.member if cmd.name in LIST_FORMS
                       else recorder_name(api, cmd), c_args(cmd), ret_nothing(cmd)))
     elif cmd.name not in ("glNewList", "glEndList"):

@@ -5,10 +5,12 @@
 
 #include <pthread.h>
 #include <stdint.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "api.h"
 #include "dlist.h"
+#include "vertex.h"
 
 /* The store's attributes: position, normal, two colours, fog, edge flag,
  * eight texture units, then the material's six values for each face. */
@@ -16,7 +18,7 @@ enum { A_POS, A_NORMAL, A_COLOR0, A_COLOR1, A_FOG, A_EDGE, A_TEX0, A_MAT0 = A_TE
 
 /* How a command enters the store. */
 enum kind { K_FLUSH, K_NEUTRAL, K_BEGIN, K_END, K_VERTEX, K_ATTRIB, K_MULTITEX, K_MATERIAL, K_RECT, K_SHADE,
-            K_FLUSH_IN_BEGIN };
+            K_FLUSH_IN_BEGIN, K_DRAW_MARK, K_UNPACK, K_OWN };
 
 typedef struct cmd_class {
     unsigned char kind, attr, size;
@@ -93,47 +95,103 @@ static void classify_all(void)
 
 static cmd_class class_of(unsigned command)
 {
+    if (command == LGL_DL_DRAW_BEGIN || command == LGL_DL_DRAW_END)
+        return (cmd_class){K_DRAW_MARK, 0, 0};
+    if (command == LGL_DL_UNPACK_PUSH || command == LGL_DL_UNPACK_POP)
+        return (cmd_class){K_UNPACK, 0, 0}; /* around an image command */
     if (command >= LGL_GL_COMMAND_COUNT)
-        return (cmd_class){K_NEUTRAL, 0, 0}; /* litgl's own records */
+        return (cmd_class){K_OWN, 0, 0}; /* litgl's error records */
     pthread_once(&classes_once, classify_all);
     return classes[command];
 }
 
+/* What a record is to the store it goes into. */
+enum role { R_OTHER, R_VERTEX, R_ATTRIB };
+
+static bool deferring(const lgl_context *c)
+{
+    const lgl_cae_model *m = &c->dl.cae;
+    return c->dl.execute && !c->bypass && !m->no_defer && !m->replaying;
+}
+
+/* The store's records run now, as Mesa's loopback runs a compiled node.
+ * When the store closes outside a primitive, the attributes after its
+ * last vertex are left out: they are in no vertex, and Mesa's executor
+ * never sees them.  A store cut inside a primitive keeps them (they go
+ * on into the next node's vertices). */
+static void run_store(lgl_context *c)
+{
+    lgl_cae_model *m = &c->dl.cae;
+    const lgl_dlist *l = c->dl.building;
+    if (!m->ndeferred || !l)
+        return;
+    size_t last_vertex = m->ndeferred, n = m->ndeferred;
+    for (size_t k = 0; k < n; k++)
+        if (m->deferred[k].role == R_VERTEX)
+            last_vertex = k;
+    bool drop_trailing = !m->in_prim;
+    m->replaying = true;
+    m->whole = drop_trailing;
+    if (m->fake_begin) { /* the replayed glBegin is the real one */
+        c->st.in_begin = false;
+        m->fake_begin = false;
+    }
+    for (size_t k = 0; k < n; k++) {
+        const lgl_cae_held *h = &m->deferred[k];
+        if (drop_trailing && h->role == R_ATTRIB && (last_vertex == n || k > last_vertex))
+            continue;
+        uint32_t command;
+        memcpy(&command, l->data + h->at, sizeof command);
+        lgl_dl_replay_record(c, command, l->data + h->at + 8);
+    }
+    m->ndeferred = 0;
+    m->replaying = m->whole = false;
+}
+
 /* The store becomes a list node, which Mesa executes at once: its last
  * primitive still open leaves the executor inside glBegin. */
-static void compile_node(lgl_cae_model *m, bool execute)
+static void compile_node(lgl_context *c)
 {
+    lgl_cae_model *m = &c->dl.cae;
+    bool execute = c->dl.execute;
     if (m->used && execute)
         m->inside = m->in_prim;
+    if (execute && !m->replaying) {
+        run_store(c);
+        /* The rest of a primitive cut here runs at once (litgl is inside
+         * its glBegin now, as Mesa's executor). */
+        m->no_defer = m->in_prim;
+    }
     m->used = m->in_prim; /* the open primitive goes on in the next node */
     m->vertices = 0;
 }
 
-static void flush(lgl_cae_model *m, bool execute)
+static void flush(lgl_context *c)
 {
-    compile_node(m, execute);
-    memset(m->size, 0, sizeof m->size);
+    compile_node(c);
+    memset(c->dl.cae.size, 0, sizeof c->dl.cae.size);
 }
 
 /* An attribute of `size` values: a larger format while the store holds
  * vertices cuts the store into a node there. */
-static void attribute(lgl_cae_model *m, unsigned attr, unsigned size, bool execute)
+static void attribute(lgl_context *c, unsigned attr, unsigned size)
 {
+    lgl_cae_model *m = &c->dl.cae;
     if (attr >= LGL_CAE_ATTRIBS || size <= m->size[attr])
         return;
     if (m->vertices > 0) {
         bool open = m->in_prim;
-        compile_node(m, execute);
+        compile_node(c);
         m->vertices = open ? 1 : 0; /* the vertices carried over, at least one */
     }
     m->size[attr] = (unsigned char)size;
 }
 
-static void vertex(lgl_cae_model *m, unsigned size, bool execute)
+static void vertex(lgl_context *c, unsigned size)
 {
-    attribute(m, A_POS, size, execute);
-    m->vertices++;
-    m->used = true;
+    attribute(c, A_POS, size);
+    c->dl.cae.vertices++;
+    c->dl.cae.used = true;
 }
 
 static bool valid_mode(GLenum mode)
@@ -141,9 +199,10 @@ static bool valid_mode(GLenum mode)
     return mode <= GL_TRIANGLE_STRIP_ADJACENCY;
 }
 
-static void material(lgl_cae_model *m, GLenum face, GLenum pname, bool execute)
+static const GLenum material_params[] = {GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION, GL_SHININESS, GL_COLOR_INDEXES};
+
+static void material(lgl_context *c, GLenum face, GLenum pname)
 {
-    static const GLenum params[] = {GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION, GL_SHININESS, GL_COLOR_INDEXES};
     static const unsigned char sizes[] = {4, 4, 4, 4, 1, 3};
     if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK)
         return;
@@ -151,26 +210,117 @@ static void material(lgl_cae_model *m, GLenum face, GLenum pname, bool execute)
         if ((f == 0 && face == GL_BACK) || (f == 1 && face == GL_FRONT))
             continue;
         for (unsigned p = 0; p < 6; p++) {
-            bool hit = pname == params[p] || (pname == GL_AMBIENT_AND_DIFFUSE && p < 2);
+            bool hit = pname == material_params[p] || (pname == GL_AMBIENT_AND_DIFFUSE && p < 2);
             if (hit)
-                attribute(m, A_MAT0 + f * 6 + p, sizes[p], execute);
+                attribute(c, A_MAT0 + f * 6 + p, sizes[p]);
         }
     }
 }
 
-/* Whether a command of kind k compiles the store before it.  One not
- * allowed between glBegin and glEnd, inside the list's primitive, is
- * refused by Mesa's list compiler before anything else: no flush. */
-static bool flushes(const lgl_cae_model *m, enum kind k)
+/* Whether Mesa's list compiler takes this glMaterial into the store: a
+ * bad face or name, or a shininess outside [0, 128], is its compile error
+ * instead (raised at once; the command is not stored). */
+static bool material_stored(unsigned command, const unsigned char *payload)
 {
-    return k == K_FLUSH_IN_BEGIN || (k == K_FLUSH && !m->in_prim);
+    GLenum face, pname;
+    memcpy(&face, payload, sizeof face);
+    memcpy(&pname, payload + 4, sizeof pname);
+    if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK)
+        return false;
+    bool known = pname == GL_AMBIENT_AND_DIFFUSE;
+    for (unsigned p = 0; p < 6; p++)
+        known |= pname == material_params[p];
+    if (!known)
+        return false;
+    if (pname != GL_SHININESS)
+        return true;
+    const char *name = lgl_gl_command_names[command];
+    float v = 0;
+    bool ints = name[strlen(name) - 1] == 'i' || !strcmp(name, "glMaterialiv");
+    if (!strcmp(name, "glMaterialf") || !strcmp(name, "glMateriali")) {
+        int32_t i;
+        memcpy(&v, payload + 8, sizeof v);
+        memcpy(&i, payload + 8, sizeof i);
+        v = ints ? (float)i : v;
+    } else {
+        size_t off;
+        memcpy(&off, payload + 16, sizeof off);
+        if (off == SIZE_MAX)
+            return true; /* no values kept: judged when run */
+        int32_t i;
+        memcpy(&v, payload + off, sizeof v);
+        memcpy(&i, payload + off, sizeof i);
+        v = ints ? (float)i : v;
+    }
+    return v >= 0 && v <= 128;
 }
 
-static void model_record(lgl_cae_model *m, unsigned command, const unsigned char *payload, bool execute)
+/* Whether a command of kind k compiles the store before it.  One not
+ * allowed between glBegin and glEnd, inside the list's primitive, is
+ * refused by Mesa's list compiler before anything else: no flush.  Outside
+ * the list's primitive a vertex, an attribute or a glMaterial is compiled
+ * as a command of its own, which flushes too. */
+static bool flushes(const lgl_cae_model *m, enum kind k)
 {
+    if (k == K_FLUSH_IN_BEGIN)
+        return true;
+    if (m->in_prim)
+        return false;
+    return k == K_FLUSH || k == K_END || k == K_VERTEX || k == K_ATTRIB || k == K_MULTITEX || k == K_MATERIAL || k == K_NEUTRAL ||
+           k == K_UNPACK;
+}
+
+/* The record's role in the store, or -1 when the store does not take it
+ * (judged on the model as it is before the record). */
+static int store_role(const lgl_context *c, unsigned command, const unsigned char *payload)
+{
+    const lgl_cae_model *m = &c->dl.cae;
+    cmd_class k = class_of(command);
+    GLenum first;
+    memcpy(&first, payload, sizeof first);
+    if (m->draw_in_prim)
+        return -1;
+    switch (k.kind) {
+    case K_BEGIN:
+        return !m->in_prim && valid_mode(first) ? R_OTHER : -1;
+    case K_END:
+        return m->in_prim ? R_OTHER : -1;
+    case K_RECT:
+        return m->in_prim ? -1 : R_VERTEX;
+    case K_VERTEX:
+        return m->in_prim ? R_VERTEX : -1;
+    case K_ATTRIB:
+    case K_MULTITEX:
+        return m->in_prim ? R_ATTRIB : -1;
+    case K_MATERIAL:
+        return m->in_prim && material_stored(command, payload) ? R_ATTRIB : -1;
+    case K_NEUTRAL:
+        if (!m->in_prim)
+            return -1;
+        if (!strncmp(lgl_gl_command_names[command], "glVertexAttrib", 14))
+            return first >= 16 ? -1 : first == 0 ? R_VERTEX : R_ATTRIB;
+        return !strncmp(lgl_gl_command_names[command], "glIndex", 7) ? R_ATTRIB : R_OTHER;
+    case K_DRAW_MARK: /* an array draw outside the block goes into the store */
+        return m->in_prim ? -1 : R_OTHER;
+    default:
+        return -1;
+    }
+}
+
+static void model_record(lgl_context *c, unsigned command, const unsigned char *payload)
+{
+    lgl_cae_model *m = &c->dl.cae;
     cmd_class k = class_of(command);
     GLenum first = 0, second = 0;
     memcpy(&first, payload, sizeof first);
+    if (m->draw_in_prim) { /* Mesa refuses an array draw there: not the store's */
+        m->draw_in_prim = command != LGL_DL_DRAW_END;
+        return;
+    }
+    if (flushes(m, k.kind)) {
+        flush(c);
+        return;
+    }
     switch (k.kind) {
     case K_BEGIN:
         if (!m->in_prim && valid_mode(first)) {
@@ -182,33 +332,61 @@ static void model_record(lgl_cae_model *m, unsigned command, const unsigned char
         m->in_prim = false;
         break;
     case K_VERTEX:
-        vertex(m, k.size, execute);
+        vertex(c, k.size);
         break;
     case K_ATTRIB:
-        attribute(m, k.attr, k.size, execute);
+        attribute(c, k.attr, k.size);
         break;
     case K_MULTITEX:
-        attribute(m, A_TEX0 + (first & 7), k.size, execute); /* Mesa takes the unit from the low bits */
+        attribute(c, A_TEX0 + (first & 7), k.size); /* Mesa takes the unit from the low bits */
         break;
     case K_MATERIAL:
         memcpy(&second, payload + sizeof first, sizeof second);
-        material(m, first, second, execute);
+        material(c, first, second);
         break;
     case K_RECT: /* Mesa compiles glRect as a quad in the store */
         if (m->in_prim)
             break;
         m->in_prim = m->used = true;
         for (int v = 0; v < 4; v++)
-            vertex(m, 2, execute);
+            vertex(c, 2);
         m->in_prim = false;
         break;
-    case K_NEUTRAL:
-    case K_SHADE: /* flushed after it runs: lgl_h_glShadeModel */
+    case K_DRAW_MARK:
+        m->draw_in_prim = m->in_prim && command == LGL_DL_DRAW_BEGIN;
+        m->in_draw = !m->in_prim && command == LGL_DL_DRAW_BEGIN;
         break;
-    default:
-        if (flushes(m, k.kind))
-            flush(m, execute);
+    default: /* K_NEUTRAL inside the block, K_SHADE (flushed after it runs:
+              * lgl_h_glShadeModel), litgl's error records */
         break;
+    }
+}
+
+/* The record at `at` goes into the store's held records; litgl's glBegin
+ * state follows the list's deferred block. */
+static void hold(lgl_context *c, size_t at, int role, unsigned command)
+{
+    lgl_cae_model *m = &c->dl.cae;
+    if (m->ndeferred == m->cap_deferred) {
+        size_t cap = m->cap_deferred ? 2 * m->cap_deferred : 64;
+        lgl_cae_held *d = realloc(m->deferred, cap * sizeof *d);
+        if (!d) { /* run it now rather than lose it */
+            m->last_deferred = false;
+            return;
+        }
+        m->deferred = d;
+        m->cap_deferred = cap;
+    }
+    m->deferred[m->ndeferred++] = (lgl_cae_held){at, (unsigned char)role};
+    m->last_deferred = true;
+    cmd_class k = class_of(command);
+    if (k.kind == K_BEGIN && !c->st.in_begin && !m->in_draw) { /* an array draw's is not the program's block */
+        c->st.in_begin = true;
+        m->fake_begin = true;
+        c->imm.buffering = lgl_vertex_lit(c); /* as a real glBegin leaves it */
+    } else if (k.kind == K_END && m->fake_begin) {
+        c->st.in_begin = false;
+        m->fake_begin = false;
     }
 }
 
@@ -217,38 +395,71 @@ static void catch_up(lgl_context *c)
 {
     lgl_dlist *l = c->dl.building;
     lgl_cae_model *m = &c->dl.cae;
-    if (!l)
+    if (!l || m->replaying)
         return;
     while (m->scanned + 8 <= l->size) {
         uint32_t head[2];
         memcpy(head, l->data + m->scanned, sizeof head);
-        unsigned char payload[8] = {0};
-        memcpy(payload, l->data + m->scanned + 8, head[1] < 8 ? head[1] : 8);
+        const unsigned char *payload = l->data + m->scanned + 8;
         bool was_open = m->in_prim;
-        model_record(m, head[0], payload, c->dl.execute);
+        int role = store_role(c, head[0], payload);
+        model_record(c, head[0], payload);
+        if (role >= 0 && deferring(c))
+            hold(c, m->scanned, role, head[0]);
+        else
+            m->last_deferred = false;
+        if (was_open && !m->in_prim)
+            m->no_defer = false; /* a fallback is for the rest of one primitive */
         if (m->in_prim && !was_open)
             m->begin_at = m->scanned;
         m->scanned += 8 + ((head[1] + 7) & ~(size_t)7);
     }
 }
 
+void lgl_cae_free(lgl_cae_model *m)
+{
+    free(m->deferred);
+    memset(m, 0, sizeof *m);
+}
+
 void lgl_cae_reset(lgl_context *c)
 {
-    memset(&c->dl.cae, 0, sizeof c->dl.cae);
+    lgl_cae_model *m = &c->dl.cae;
+    lgl_cae_held *keep = m->deferred;
+    size_t cap = m->cap_deferred;
+    if (m->fake_begin)
+        c->st.in_begin = false;
+    memset(m, 0, sizeof *m);
+    m->deferred = keep;
+    m->cap_deferred = cap;
 }
 
 void lgl_cae_before_record(lgl_context *c, unsigned command)
 {
+    if (c->dl.cae.replaying)
+        return;
     catch_up(c);
     /* Mesa compiles the store before the command runs; glShadeModel runs
      * first (lgl_h_glShadeModel flushes after it). */
     if (flushes(&c->dl.cae, class_of(command).kind))
-        flush(&c->dl.cae, c->dl.execute);
+        flush(c);
 }
 
 void lgl_cae_end_list(lgl_context *c)
 {
+    catch_up(c);
+    flush(c); /* Mesa's glEndList compiles and runs the store */
     lgl_cae_reset(c);
+}
+
+size_t lgl_cae_mark(const lgl_context *c) { return c->dl.building ? c->dl.building->size : 0; }
+
+bool lgl_cae_deferred(lgl_context *c, size_t mark)
+{
+    if (!c->dl.building || c->dl.building->size == mark || !deferring(c))
+        return false;
+    catch_up(c);
+    return c->dl.cae.last_deferred;
 }
 
 bool lgl_cae_backend_inside(lgl_context *c)
@@ -273,8 +484,13 @@ void lgl_cae_moved_before_block(lgl_context *c, size_t bytes)
 {
     /* The moved record is left unmodelled: in Mesa's store it flushes
      * nothing, inside a primitive. */
-    c->dl.cae.begin_at += bytes;
-    c->dl.cae.scanned = c->dl.building ? c->dl.building->size : 0;
+    lgl_cae_model *m = &c->dl.cae;
+    for (size_t k = 0; k < m->ndeferred; k++)
+        if (m->deferred[k].at >= m->begin_at)
+            m->deferred[k].at += bytes;
+    m->begin_at += bytes;
+    m->scanned = c->dl.building ? c->dl.building->size : 0;
+    m->last_deferred = false; /* the moved command runs now */
 }
 
 bool lgl_cae_refuse(lgl_context *c)
@@ -310,8 +526,10 @@ void lgl_h_glShadeModel(GLenum mode)
     bool refused = lgl_cae_refuse(c);
     /* Mesa compiles its store after running glShadeModel, unless its list
      * dropped the command (list_forms.c). */
-    if (c->dl.compiling && !c->dl.cae.shade_dropped)
-        flush(&c->dl.cae, c->dl.execute);
+    if (c->dl.compiling && !c->dl.cae.shade_dropped) {
+        catch_up(c);
+        flush(c);
+    }
     c->dl.cae.shade_dropped = false;
     if (refused || !c->gl.ShadeModel)
         return;

@@ -12,7 +12,18 @@
  * glGenLists, glDeleteLists, glRenderMode, glFinish and (executed before
  * it is compiled) glShadeModel raise GL_INVALID_OPERATION there (measured on
  * Mesa alone: tests/fuzz/test_found.c, fuzz-found-mesa).  litgl executes the list's glBegin and glEnd
- * when they come, so it models Mesa's store to give the same errors. */
+ * when they come, so it models Mesa's store to give the same errors.
+ *
+ * It also defers what the store holds: a record the store takes (the
+ * list's glBegin/glEnd blocks, glRect, array draws) is not executed when
+ * it is compiled but when the store is compiled, replayed from the list
+ * then, so commands run at once (glGet*, glRenderMode, glFeedbackBuffer,
+ * glGetError) see the state of before the blocks as Mesa's do, and an
+ * attribute after the store's last vertex is not executed at all (Mesa's
+ * loopback replays vertices).  While the list's own block is open litgl's
+ * glBegin state says inside, as it did when the block ran at once, so
+ * compiled commands GL refuses there are refused; after a cut inside a
+ * primitive the rest of the primitive runs at once as before. */
 #ifndef LITGL_CAE_WINDOW_H
 #define LITGL_CAE_WINDOW_H
 
@@ -24,6 +35,12 @@ struct lgl_context;
 
 enum { LGL_CAE_ATTRIBS = 26 };
 
+/* A record the store took, to run when the store is compiled. */
+typedef struct lgl_cae_held {
+    size_t at;          /* its offset in the list */
+    unsigned char role; /* a vertex, an attribute or another command */
+} lgl_cae_held;
+
 typedef struct lgl_cae_model {
     size_t scanned;                        /* bytes of the list already modelled */
     unsigned char size[LGL_CAE_ATTRIBS];   /* the store's vertex format */
@@ -34,6 +51,15 @@ typedef struct lgl_cae_model {
     size_t begin_at;                       /* the record of the open glBegin (in_prim) */
     GLenum shade_model;                    /* what Mesa's list believes (list_forms.c) */
     bool shade_dropped;                    /* the last glShadeModel was not compiled */
+    lgl_cae_held *deferred;                  /* the records the store holds, not run yet */
+    size_t ndeferred, cap_deferred;
+    bool last_deferred;                    /* the last record modelled went into the store */
+    bool fake_begin;                       /* in_begin set for the list's deferred block */
+    bool no_defer;                         /* cut inside a primitive: the rest runs at once */
+    bool draw_in_prim;                     /* an array draw's records inside the block */
+    bool in_draw;                          /* an array draw's records outside it */
+    bool replaying;                        /* the store's records are being run */
+    bool whole;                            /* all of them, no primitive left open */
 } lgl_cae_model;
 
 /* glNewList: a fresh store. */
@@ -42,6 +68,14 @@ void lgl_cae_reset(struct lgl_context *c);
 void lgl_cae_before_record(struct lgl_context *c, unsigned command);
 /* glEndList: the store is compiled and executed. */
 void lgl_cae_end_list(struct lgl_context *c);
+/* Context end: the model's memory. */
+void lgl_cae_free(lgl_cae_model *m);
+/* For the entry points of compiled commands: lgl_cae_mark before the
+ * command is recorded, lgl_cae_deferred after: whether what it recorded
+ * went into Mesa's vertex store, to run later (the command is then not
+ * executed now). */
+size_t lgl_cae_mark(const struct lgl_context *c);
+bool lgl_cae_deferred(struct lgl_context *c, size_t mark);
 /* Whether a command executed now finds Mesa inside glBegin/glEnd
  * (always false unless a list is compiled with GL_COMPILE_AND_EXECUTE). */
 bool lgl_cae_backend_inside(struct lgl_context *c);

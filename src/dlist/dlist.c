@@ -54,6 +54,7 @@ void lgl_dl_init(lgl_dl_state *dl, lgl_dl_state *share_with)
 void lgl_dl_fini(lgl_dl_state *dl)
 {
     list_unref(dl->building);
+    lgl_cae_free(&dl->cae);
     space_unref(dl->space);
     memset(dl, 0, sizeof *dl);
 }

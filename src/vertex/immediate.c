@@ -91,8 +91,11 @@ void lgl_vertex_begin(lgl_context *c, GLenum mode)
          * GL_COMPILE_AND_EXECUTE: Mesa runs the list's primitive only when
          * it compiles it, and meanwhile its executor is outside glBegin for
          * the commands run at once (src/dlist/cae_window.h); compiling the
-         * block into a list of its own keeps the backend outside too. */
-        bool cae = c->dl.compiling && c->dl.execute && !c->bypass;
+         * block into a list of its own keeps the backend outside too.
+         * Not when litgl runs a store of such blocks whole: that is when
+         * Mesa runs them, and a list of litgl's would leave the backend's
+         * current values as its own playback does (the last vertex's). */
+        bool cae = c->dl.compiling && c->dl.execute && !c->bypass && !c->dl.cae.whole;
         if ((im->from_list && mode == GL_QUADS) || cae)
             backend_list_begin(c);
         c->gl.Begin(mode);

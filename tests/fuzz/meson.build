@@ -54,3 +54,11 @@ foreach v : [['', [litgl_dep, osmesa_dep], []], ['-mesa', [osmesa_dep], ['-DMESA
       c_args: v[2]),
     suite: 'fuzz', timeout: 60)
 endforeach
+
+# GL_COMPILE_AND_EXECUTE blocks run when Mesa's vertex store closes; also
+# on OSMesa alone (the expected values are Mesa's).
+foreach v : [['', [litgl_dep, osmesa_dep]], ['-mesa', [osmesa_dep]]]
+  test('fuzz-cae-defer' + v[0],
+    executable('fuzz-test-cae-defer' + v[0], files('test_cae_defer.c'), dependencies: v[1] + [m_dep]),
+    suite: 'fuzz', timeout: 60)
+endforeach
