@@ -131,7 +131,7 @@ static void run_store(lgl_context *c)
             last_vertex = k;
     bool drop_trailing = !m->in_prim;
     m->replaying = true;
-    m->whole = drop_trailing;
+    m->whole = drop_trailing || m->ending; /* the backend may stay inside after glEndList */
     if (m->fake_begin) { /* the replayed glBegin is the real one */
         c->st.in_begin = false;
         m->fake_begin = false;
@@ -448,6 +448,7 @@ void lgl_cae_before_record(lgl_context *c, unsigned command)
 void lgl_cae_end_list(lgl_context *c)
 {
     catch_up(c);
+    c->dl.cae.ending = true;
     flush(c); /* Mesa's glEndList compiles and runs the store */
     lgl_cae_reset(c);
 }

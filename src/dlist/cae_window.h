@@ -59,7 +59,8 @@ typedef struct lgl_cae_model {
     bool draw_in_prim;                     /* an array draw's records inside the block */
     bool in_draw;                          /* an array draw's records outside it */
     bool replaying;                        /* the store's records are being run */
-    bool whole;                            /* all of them, no primitive left open */
+    bool whole;                            /* all of them, or at glEndList: on the backend directly */
+    bool ending;                           /* glEndList runs the store */
 } lgl_cae_model;
 
 /* glNewList: a fresh store. */

@@ -294,7 +294,10 @@ void lgl_h_glEndList(void)
             end_bypass_deferral(c);
         return;
     }
-    if (!c->dl.compiling || c->st.in_begin) {
+    /* Inside the list's own glBegin (litgl's glBegin state follows the
+     * block Mesa's store defers, cae_window.h) Mesa ends the list all the
+     * same, and runs the store: its executor is left inside the block. */
+    if (!c->dl.compiling || (c->st.in_begin && !c->dl.cae.fake_begin)) {
         lgl_state_error(&c->st, GL_INVALID_OPERATION);
         return;
     }

@@ -188,6 +188,21 @@ static void trailing_colour(void)
     colour();
 }
 
+/* glEndList inside the list's own block (fuzz-open seed 6): Mesa ends
+ * the list without an error and runs its store, leaving its executor
+ * inside the block (glGetError answers 0 and keeps its own error), which
+ * the program's glEnd ends. */
+static void end_list_in_block(void)
+{
+    glNewList(1, GL_COMPILE_AND_EXECUTE);
+    glBegin(GL_LINE_LOOP);
+    glEndList();
+    note((float)glGetError());
+    glEnd();
+    note((float)glGetError());
+    glEndList();
+}
+
 int main(void)
 {
     static const float feedback_after[] = {1, 1, 1, 3, 0};
@@ -196,6 +211,7 @@ int main(void)
     static const float stray[] = {GL_INVALID_OPERATION, 0, 0};
     static const float kept[] = {GL_INVALID_ENUM, GL_INVALID_OPERATION, 9, 0};
     static const float trailing[] = {1, 1, 1, 0, 1, 0, 1, 0, 0, 0};
+    static const float ended[] = {0, GL_INVALID_OPERATION, GL_INVALID_OPERATION};
     /* Mesa 22.3.6 alone crashes on the lit feedback case with the LLVM
      * draw module on softpipe (not on llvmpipe, not without it). */
     setenv("DRAW_USE_LLVM", "0", 0);
@@ -207,6 +223,7 @@ int main(void)
         check("cae-defer-stray-end-closes", stray_end_closes, stray, 3);
         check("cae-defer-bad-begin-keeps-store", bad_begin_keeps_store, kept, 4);
         check("cae-defer-trailing-colour", trailing_colour, trailing, 10);
+        check("cae-defer-end-list-in-block", end_list_in_block, ended, 3);
     }
     return failures != 0;
 }
