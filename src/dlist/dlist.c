@@ -162,6 +162,29 @@ static size_t block_end(const lgl_dlist *l, size_t at)
     return l->size;
 }
 
+/* Whether the records in [at, end) give a vertex (a glVertex, or what a
+ * glArrayElement or a list's array draw records). */
+static bool block_has_vertex(const lgl_dlist *l, size_t at, size_t end)
+{
+    for (; at < end; at = next_record(l, at)) {
+        uint32_t command;
+        memcpy(&command, l->data + at, sizeof command);
+        if (command < LGL_GL_COMMAND_COUNT && !strncmp(lgl_gl_command_names[command], "glVertex", 8) &&
+            lgl_gl_command_names[command][8] >= '2' && lgl_gl_command_names[command][8] <= '4')
+            return true;
+        if (command < LGL_GL_COMMAND_COUNT && !strncmp(lgl_gl_command_names[command], "glVertexAttrib", 14))
+            return true; /* attribute 0 is a vertex; the rest are rare enough */
+    }
+    return false;
+}
+
+static bool begin_mode_valid(const lgl_dlist *l, size_t at)
+{
+    GLenum mode;
+    memcpy(&mode, l->data + at + 8, sizeof mode);
+    return lgl_valid_mode(mode);
+}
+
 static void replay(lgl_context *c, lgl_dlist *l)
 {
     size_t block = 0;
@@ -174,6 +197,14 @@ static void replay(lgl_context *c, lgl_dlist *l)
             at = lgl_dl_block_last(b); /* its glEnd record: the loop steps past it */
             continue;
         }
+        if (head[0] == LGL_GL_Begin && !begin_mode_valid(l, at)) {
+            /* Mesa's list holds the error glBegin(mode) raised when it was
+             * compiled, not a glBegin: GL_INVALID_ENUM wherever the list
+             * is called, and no block (fuzz-open seed 10: a list's stray
+             * glEnd after it ends the program's glBegin). */
+            lgl_state_error(&c->st, GL_INVALID_ENUM);
+            continue;
+        }
         if (head[0] == LGL_GL_Begin && c->st.in_begin && !opened) {
             /* The list's own glBegin/glEnd block called between the
              * program's glBegin and glEnd: Mesa's list holds the block
@@ -183,8 +214,10 @@ static void replay(lgl_context *c, lgl_dlist *l)
              * program's primitive goes on.  A second glBegin inside the
              * list's own block is not this: Mesa compiled it as an error
              * and the list's glEnd still ends the block. */
-            lgl_state_error(&c->st, GL_INVALID_OPERATION);
-            at = block_end(l, at);
+            size_t end = block_end(l, at);
+            if (block_has_vertex(l, at, end)) /* Mesa's list holds no empty block */
+                lgl_state_error(&c->st, GL_INVALID_OPERATION);
+            at = end;
             if (at >= l->size)
                 break;
             continue;

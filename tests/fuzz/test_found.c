@@ -345,6 +345,29 @@ static void check_color_indexes(void)
     }
 }
 
+/* fuzz-open seed 10: a list's glBegin with a bad mode is the error Mesa
+ * compiled in its place, not a block: called inside the program's
+ * glBegin, the list's stray glEnd after it ends the program's primitive
+ * (litgl skipped to that glEnd as the end of the list's block, and stayed
+ * inside: glGetError answered 0).  The list's empty block is no node of
+ * Mesa's: no GL_INVALID_OPERATION for it. */
+static void list_bad_begin_in_begin(void)
+{
+    glNewList(10, GL_COMPILE_AND_EXECUTE);
+    glBegin(GL_LINE_STRIP);
+    glEnd();
+    glBegin(GL_TEXTURE_2D);
+    glVertex2i(2, 1);
+    glEnd();
+    glEndList();
+    get_error();
+    glBegin(GL_QUADS);
+    glCallList(10);
+    get_error();
+    glEnd();
+    get_error();
+}
+
 int main(void)
 {
     static const GLenum none[] = {GL_NO_ERROR};
@@ -375,6 +398,8 @@ int main(void)
     static const GLenum zero[] = {GL_INVALID_VALUE, GL_INVALID_VALUE, GL_NO_ERROR, GL_NO_ERROR,
                                   GL_NO_ERROR,      GL_INVALID_VALUE, GL_INVALID_VALUE};
     check("call-list-zero", call_list_zero, zero, 7);
+    static const GLenum bad_begin[] = {GL_INVALID_ENUM, GL_INVALID_ENUM, GL_INVALID_OPERATION};
+    check("list-bad-begin-in-begin", list_bad_begin_in_begin, bad_begin, 3);
     check_color_indexes();
     return failures ? 1 : 0;
 }
