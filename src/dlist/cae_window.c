@@ -217,10 +217,12 @@ static void material(lgl_context *c, GLenum face, GLenum pname)
     }
 }
 
+static bool material_named(const unsigned char *payload);
+
 /* Whether Mesa's list compiler takes this glMaterial into the store: a
  * bad face or name, or a shininess outside [0, 128], is its compile error
  * instead (raised at once; the command is not stored). */
-static bool material_stored(unsigned command, const unsigned char *payload)
+static bool material_named(const unsigned char *payload)
 {
     GLenum face, pname;
     memcpy(&face, payload, sizeof face);
@@ -230,7 +232,14 @@ static bool material_stored(unsigned command, const unsigned char *payload)
     bool known = pname == GL_AMBIENT_AND_DIFFUSE;
     for (unsigned p = 0; p < 6; p++)
         known |= pname == material_params[p];
-    if (!known)
+    return known;
+}
+
+static bool material_stored(unsigned command, const unsigned char *payload)
+{
+    GLenum pname;
+    memcpy(&pname, payload + 4, sizeof pname);
+    if (!material_named(payload))
         return false;
     if (pname != GL_SHININESS)
         return true;
@@ -266,8 +275,8 @@ static bool flushes(const lgl_cae_model *m, enum kind k)
         return true;
     if (m->in_prim)
         return false;
-    return k == K_FLUSH || k == K_END || k == K_VERTEX || k == K_ATTRIB || k == K_MULTITEX || k == K_MATERIAL || k == K_NEUTRAL ||
-           k == K_UNPACK;
+    return k == K_FLUSH || k == K_END || k == K_VERTEX || k == K_ATTRIB || k == K_MULTITEX || k == K_NEUTRAL ||
+           k == K_UNPACK; /* a glMaterial: model_record, which sees its arguments */
 }
 
 /* The record's role in the store, or -1 when the store does not take it
@@ -341,6 +350,13 @@ static void model_record(lgl_context *c, unsigned command, const unsigned char *
         attribute(c, A_TEX0 + (first & 7), k.size); /* Mesa takes the unit from the low bits */
         break;
     case K_MATERIAL:
+        if (!m->in_prim) {
+            /* Outside a block Mesa's list compiler refuses a bad face or
+             * name before it flushes (fuzz seed 600004). */
+            if (material_named(payload))
+                flush(c);
+            break;
+        }
         memcpy(&second, payload + sizeof first, sizeof second);
         material(c, first, second);
         break;

@@ -368,6 +368,29 @@ static void list_bad_begin_in_begin(void)
     get_error();
 }
 
+/* fuzz seed 600004: a glMaterial with a bad name after a GL_COMPILE_AND_
+ * EXECUTE list's block is Mesa's compile error, raised before its vertex
+ * store would flush: the store stays, and the executor Mesa left inside
+ * the block cut at its glNormal (a new attribute after the glRect's
+ * vertices) is still inside when glGenLists runs (0, and glGetError
+ * answers 0 there). */
+static GLuint gen_in_window;
+
+static void material_error_keeps_store(void)
+{
+    static const GLfloat v[4] = {0.1f, 0.8f, 0.2f, 0.1f};
+    glNewList(11, GL_COMPILE_AND_EXECUTE);
+    glRectf(0.25f, 1.2f, -1.2f, 0.1f);
+    glBegin(GL_TRIANGLE_STRIP);
+    glNormal3s(-24726, -12513, 3169);
+    glEnd();
+    glMaterialfv(GL_BACK, 0x68, v);
+    gen_in_window = glGenLists(3);
+    get_error();
+    glEndList();
+    get_error();
+}
+
 int main(void)
 {
     static const GLenum none[] = {GL_NO_ERROR};
@@ -400,6 +423,12 @@ int main(void)
     check("call-list-zero", call_list_zero, zero, 7);
     static const GLenum bad_begin[] = {GL_INVALID_ENUM, GL_INVALID_ENUM, GL_INVALID_OPERATION};
     check("list-bad-begin-in-begin", list_bad_begin_in_begin, bad_begin, 3);
+    static const GLenum material_kept[] = {GL_NO_ERROR, GL_INVALID_ENUM};
+    check("material-error-keeps-store", material_error_keeps_store, material_kept, 2);
+    if (gen_in_window != 0) {
+        failures++;
+        fprintf(stderr, "FAIL material-error-keeps-store: glGenLists answered %u, expected 0\n", gen_in_window);
+    }
     check_color_indexes();
     return failures ? 1 : 0;
 }
