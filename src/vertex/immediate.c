@@ -92,11 +92,18 @@ void lgl_vertex_begin(lgl_context *c, GLenum mode)
          * GL_COMPILE_AND_EXECUTE: Mesa runs the list's primitive only when
          * it compiles it, and meanwhile its executor is outside glBegin for
          * the commands run at once (src/dlist/cae_window.h); compiling the
-         * block into a list of its own keeps the backend outside too. */
-        bool cae = c->dl.compiling && c->dl.execute && !c->bypass;
-        /* The program's GL_COMPILE_AND_EXECUTE block into one of the
-         * backend's own too: it runs the block as it runs the program's
-         * own (cae_current_values). */
+         * block into a list of its own keeps the backend outside too.
+         * Not when litgl runs a store of such blocks whole: that is when
+         * Mesa runs them, and a list of litgl's would leave the backend's
+         * current values as its own playback does (the last vertex's).
+         * The program's own block goes into a backend list compiled with
+         * GL_COMPILE_AND_EXECUTE, which runs it as Mesa runs the
+         * program's (cae_current_values); so does a line loop of a store
+         * run whole, which leaves Mesa's current values at its first
+         * vertex (Mesa draws it as a strip ending there), unless the
+         * store ends in an open primitive (glEndList inside the block). */
+        bool loop = mode == GL_LINE_LOOP && !c->dl.cae.in_prim;
+        bool cae = c->dl.compiling && c->dl.execute && !c->bypass && (!c->dl.cae.whole || loop);
         if ((im->from_list && mode == GL_QUADS) || cae)
             backend_list_begin(c, cae && !im->from_list);
         c->gl.Begin(mode);
@@ -376,7 +383,10 @@ void lgl_vertex_end(lgl_context *c)
     im->buffering = false;
     if (im->count > 0) {
         light_and_emit(c);
-        if (c->dl.compiling && c->dl.execute && !c->bypass && !im->from_list)
+        /* A store litgl replays as Mesa runs it leaves the last replayed
+         * vertex's values by itself, but for a line loop's first. */
+        if (c->dl.compiling && c->dl.execute && !c->bypass && !im->from_list &&
+            (!c->dl.cae.replaying || im->mode == GL_LINE_LOOP))
             cae_current_values(c);
     } else {
         for (size_t ev = 0; ev < im->nevents; ev++)
