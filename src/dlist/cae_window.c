@@ -45,6 +45,21 @@ static bool typed(const char *name, const char *prefix, const char *types)
     return len > n && strncmp(name, prefix, n) == 0 && strspn(name + n, types) == len - n;
 }
 
+/* A colour index or generic attribute command (glIndexf, glVertexAttrib4Nubv,
+ * glVertexAttribI2i, ...): not glIndexMask, glVertexAttribFormat, ...,
+ * which share the prefix and are state commands. */
+static bool index_or_generic(const char *name)
+{
+    if (typed(name, "glIndex", "sifdubv"))
+        return true;
+    if (strncmp(name, "glVertexAttrib", 14) != 0)
+        return false;
+    const char *t = name + 14;
+    if (*t == 'I' || *t == 'L' || *t == 'P')
+        t++;
+    return *t >= '1' && *t <= '4';
+}
+
 static cmd_class classify(const char *name)
 {
     static const struct { const char *prefix; unsigned char attr; } attribs[] = {
@@ -81,7 +96,7 @@ static cmd_class classify(const char *name)
         return (cmd_class){K_FLUSH_IN_BEGIN, 0, 0};
     /* Other per-vertex commands Mesa keeps in the store without a flush
      * (not modelled as attributes: colour index, generic attributes). */
-    if (!strncmp(name, "glIndex", 7) || !strncmp(name, "glVertexAttrib", 14) || !strcmp(name, "glArrayElement") ||
+    if (index_or_generic(name) || !strcmp(name, "glArrayElement") ||
         !strcmp(name, "glPrimitiveRestartNV"))
         return (cmd_class){K_NEUTRAL, 0, 0};
     return (cmd_class){K_FLUSH, 0, 0};
@@ -130,6 +145,17 @@ static void run_store(lgl_context *c)
         if (m->deferred[k].role == R_VERTEX)
             last_vertex = k;
     bool drop_trailing = !m->in_prim;
+    if (last_vertex == n && m->in_prim && m->ending) {
+        /* glEndList inside a block that has no vertex yet: Mesa's store
+         * holds no vertex to run, its executor stays outside glBegin, and
+         * the program's glEnd is GL_INVALID_OPERATION (piglit
+         * gl-1.0-beginend-coverage's glEndList case). */
+        if (m->fake_begin)
+            c->st.in_begin = false;
+        m->fake_begin = false;
+        m->ndeferred = 0;
+        return;
+    }
     m->replaying = true;
     m->whole = drop_trailing || m->ending; /* the backend may stay inside after glEndList */
     if (m->fake_begin) { /* the replayed glBegin is the real one */

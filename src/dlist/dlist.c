@@ -215,7 +215,10 @@ static void replay(lgl_context *c, lgl_dlist *l)
              * list's own block is not this: Mesa compiled it as an error
              * and the list's glEnd still ends the block. */
             size_t end = block_end(l, at);
-            if (block_has_vertex(l, at, end)) /* Mesa's list holds no empty block */
+            /* Mesa's list holds no empty block, but it keeps a node for a
+             * primitive still open at glEndList (piglit
+             * gl-1.0-dlist-beginend's separate glBegin list). */
+            if (end >= l->size || block_has_vertex(l, at, end))
                 lgl_state_error(&c->st, GL_INVALID_OPERATION);
             at = end;
             if (at >= l->size)

@@ -192,15 +192,54 @@ static void trailing_colour(void)
  * the list without an error and runs its store, leaving its executor
  * inside the block (glGetError answers 0 and keeps its own error), which
  * the program's glEnd ends. */
-static void end_list_in_block(void)
+static void end_list_in_block_mode(GLenum mode)
 {
     glNewList(1, GL_COMPILE_AND_EXECUTE);
-    glBegin(GL_LINE_LOOP);
+    glBegin(mode);
     glEndList();
     note((float)glGetError());
     glEnd();
     note((float)glGetError());
     glEndList();
+}
+
+static void end_list_in_block(void)
+{
+    end_list_in_block_mode(GL_LINE_LOOP);
+}
+
+/* The same with GL_POINTS (piglit gl-1.0-beginend-coverage's glEndList
+ * case; it also runs glIndexMask there, a state command). */
+static void end_list_in_points(void)
+{
+    end_list_in_block_mode(GL_POINTS);
+}
+
+/* glEndList inside a block with no vertex, and no glGetError before the
+ * program's glEnd: Mesa's executor is outside glBegin, so that glEnd is
+ * GL_INVALID_OPERATION (piglit gl-1.0-beginend-coverage; litgl answered
+ * 0, having left the backend inside the replayed glBegin). */
+static void end_list_then_end(void)
+{
+    glNewList(1, GL_COMPILE_AND_EXECUTE);
+    glBegin(GL_POINTS);
+    glEndList();
+    glEnd();
+    note((float)glGetError());
+    glEndList();
+}
+
+/* glIndexMask inside a C&E list's block: not a colour index, a state
+ * command refused between glBegin and glEnd (piglit
+ * gl-1.0-beginend-coverage; the store's model took it for glIndex). */
+static void index_mask_in_block(void)
+{
+    glNewList(1, GL_COMPILE_AND_EXECUTE);
+    glBegin(GL_POINTS);
+    glIndexMask(0xff);
+    glEnd();
+    glEndList();
+    note((float)glGetError());
 }
 
 int main(void)
@@ -212,6 +251,7 @@ int main(void)
     static const float kept[] = {GL_INVALID_ENUM, GL_INVALID_OPERATION, 9, 0};
     static const float trailing[] = {1, 1, 1, 0, 1, 0, 1, 0, 0, 0};
     static const float ended[] = {0, GL_INVALID_OPERATION, GL_INVALID_OPERATION};
+    static const float refused[] = {GL_INVALID_OPERATION, 0};
     /* Mesa 22.3.6 alone crashes on the lit feedback case with the LLVM
      * draw module on softpipe (not on llvmpipe, not without it). */
     setenv("DRAW_USE_LLVM", "0", 0);
@@ -224,6 +264,9 @@ int main(void)
         check("cae-defer-bad-begin-keeps-store", bad_begin_keeps_store, kept, 4);
         check("cae-defer-trailing-colour", trailing_colour, trailing, 10);
         check("cae-defer-end-list-in-block", end_list_in_block, ended, 3);
+        check("cae-defer-end-list-in-points", end_list_in_points, ended, 3);
+        check("cae-defer-index-mask-in-block", index_mask_in_block, refused, 2);
+        check("cae-defer-end-list-then-end", end_list_then_end, ended + 1, 2);
     }
     return failures != 0;
 }

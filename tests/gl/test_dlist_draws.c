@@ -121,6 +121,35 @@ static void s_begin_end_rule(dc_result *r)
     dc_pixel(r, "centre", DC_W / 2, DC_H / 2);
 }
 
+/* piglit gl-1.0-dlist-beginend "separate glBegin-glVertex-glEnd lists":
+ * a list holding only an open glBegin, called between the program's
+ * glBegin and glEnd, is GL_INVALID_OPERATION (Mesa's list keeps a node
+ * for an open primitive, while it keeps none for an empty closed block),
+ * and the vertices of the next list still draw the program's quad. */
+static void s_open_begin_list(dc_result *r)
+{
+    glNewList(1, GL_COMPILE);
+    glBegin(GL_QUADS);
+    glEndList();
+    glNewList(2, GL_COMPILE);
+    glColor3f(0, 1, 0);
+    glVertex2f(-1, -1);
+    glVertex2f(1, -1);
+    glVertex2f(1, 1);
+    glVertex2f(-1, 1);
+    glEndList();
+    glNewList(3, GL_COMPILE);
+    glEnd();
+    glEndList();
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBegin(GL_QUADS);
+    glCallList(1);
+    glCallList(2);
+    glCallList(3);
+    dc_error(r, "open glBegin list inside glBegin");
+    dc_pixel(r, "centre", DC_W / 2, DC_H / 2);
+}
+
 /* Base vertex: the indices are offset before the arrays are read. */
 static void s_base_vertex(dc_result *r)
 {
@@ -398,6 +427,7 @@ int main(int argc, char **argv)
     int bad = 0;
     bad += dc_compare("primitive restart", s_restart);
     bad += dc_compare("glBegin/glEnd rule at the call", s_begin_end_rule);
+    bad += dc_compare("open glBegin list inside glBegin", s_open_begin_list);
     bad += dc_compare("base vertex", s_base_vertex);
     bad += dc_compare("lit quads", s_lit_quads);
     bad += dc_compare("current attributes after a list of arrays", s_current_after_arrays);
