@@ -443,6 +443,14 @@ static void catch_up(lgl_context *c)
         uint32_t head[2];
         memcpy(head, l->data + m->scanned, sizeof head);
         const unsigned char *payload = l->data + m->scanned + 8;
+        /* The model reads a record's first arguments whatever its command:
+         * a short record (glEnd, a draw mark) is read zero-padded, not
+         * past the list's end. */
+        unsigned char padded[16] = {0};
+        if (head[1] < sizeof padded) {
+            memcpy(padded, payload, head[1]);
+            payload = padded;
+        }
         bool was_open = m->in_prim;
         int role = store_role(c, head[0], payload);
         model_record(c, head[0], payload);
