@@ -9,12 +9,10 @@
 #define _DEFAULT_SOURCE
 #include "run.h"
 
-#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 /* The executor's process for seeds first .. first+count-1; returns when
@@ -28,31 +26,9 @@ static void run_batch_process(const fz_runner *r, const char *exe, const char *d
     snprintf(calls_text, sizeof calls_text, "%zu", calls);
     snprintf(timeout_text, sizeof timeout_text, "%d", r->timeout);
     snprintf(err, sizeof err, "%s/process.err", dir);
-    pid_t pid = fork();
-    if (pid < 0) {
-        perror("fork");
-        exit(2);
-    }
-    if (pid == 0) {
-        if (!freopen(err, "w", stderr))
-            _exit(126);
-        /* A fresh process's malloc mostly hands out fresh zero pages, a
-         * batch's the blocks the sequences before it freed: what Mesa or
-         * litgl read uninitialized there would differ by batch (seed
-         * 600005, a feedback value of -3e23).  glibc's perturb byte 0xff
-         * zeroes every block malloc returns. */
-        const char *old = getenv("GLIBC_TUNABLES");
-        char tunables[1024];
-        snprintf(tunables, sizeof tunables, "%s%sglibc.malloc.perturb=255", old ? old : "", old && *old ? ":" : "");
-        setenv("GLIBC_TUNABLES", tunables, 1);
-        char *argv[] = {(char *)exe,   "--seed", seed_text,  "--calls",  calls_text, "--count",
-                        count_text,    "--dir",  (char *)dir, "--timeout", timeout_text, NULL};
-        execv(exe, argv);
-        _exit(127);
-    }
-    int status;
-    while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
-        ;
+    char *argv[] = {(char *)exe,   "--seed", seed_text,  "--calls",  calls_text, "--count",
+                    count_text,    "--dir",  (char *)dir, "--timeout", timeout_text, NULL};
+    fz_spawn(argv, err, 0, true);
 }
 
 /* Which seeds' sequences ran to their end (DIR/done, one seed a line). */

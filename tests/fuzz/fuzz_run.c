@@ -105,6 +105,39 @@ bool fz_sanitizer_report(const char *err_path)
     return file_mentions(err_path, reports, 4);
 }
 
+int fz_spawn(char *const argv[], const char *err_path, unsigned alarm_s, bool perturb)
+{
+    pid_t pid = fork();
+    if (pid < 0) {
+        perror("fork");
+        exit(2);
+    }
+    if (pid == 0) {
+        if (!freopen(err_path, "w", stderr))
+            _exit(126);
+        if (perturb) {
+            /* A fresh process's malloc mostly hands out fresh zero pages, a
+             * batch's the blocks the sequences before it freed: what Mesa or
+             * litgl read uninitialized there would differ by batch (seed
+             * 600005, a feedback value of -3e23).  glibc's perturb byte 0xff
+             * zeroes every block malloc returns. */
+            const char *old = getenv("GLIBC_TUNABLES");
+            char tunables[1024];
+            snprintf(tunables, sizeof tunables, "%s%sglibc.malloc.perturb=255", old ? old : "",
+                     old && *old ? ":" : "");
+            setenv("GLIBC_TUNABLES", tunables, 1);
+        }
+        if (alarm_s)
+            alarm(alarm_s); /* kept across exec */
+        execv(argv[0], argv);
+        _exit(127);
+    }
+    int status;
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
+        ;
+    return status;
+}
+
 /* Run one executor; returns its verdict on its own (pass, crash,
  * sanitizer report, timeout). */
 static enum fz_verdict run_one(const fz_runner *r, const char *exe, unsigned long long seed, size_t calls,
@@ -113,23 +146,9 @@ static enum fz_verdict run_one(const fz_runner *r, const char *exe, unsigned lon
     char seed_text[32], calls_text[32];
     snprintf(seed_text, sizeof seed_text, "%llu", seed);
     snprintf(calls_text, sizeof calls_text, "%zu", calls);
-    pid_t pid = fork();
-    if (pid < 0) {
-        perror("fork");
-        exit(2);
-    }
-    if (pid == 0) {
-        if (!freopen(err, "w", stderr))
-            _exit(126);
-        alarm((unsigned)r->timeout); /* kept across exec */
-        char *argv[] = {(char *)exe, "--seed", seed_text, "--calls", calls_text, "--obs", (char *)obs,
-                        keep ? "--keep" : NULL, (char *)keep, NULL};
-        execv(exe, argv);
-        _exit(127);
-    }
-    int status;
-    while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
-        ;
+    char *argv[] = {(char *)exe, "--seed", seed_text, "--calls", calls_text, "--obs", (char *)obs,
+                    keep ? "--keep" : NULL, (char *)keep, NULL};
+    int status = fz_spawn(argv, err, (unsigned)r->timeout, false);
     if (fz_sanitizer_report(err)) {
         snprintf(why, why_size, "sanitizer report (see %s)", err);
         return FZ_SANITIZER;

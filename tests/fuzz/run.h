@@ -33,6 +33,10 @@ const char *fz_verdict_name(enum fz_verdict v);
  * were judged again. */
 size_t fz_check_batch(const fz_runner *r, unsigned long long first, size_t count, size_t calls, bool confirm,
                       fz_result *out, bool *batch_only);
+/* Run argv[0] with argv, its stderr into err_path, killed by SIGALRM after
+ * alarm_s seconds (0: never), and with glibc's malloc perturb byte set when
+ * perturb; returns its wait status once it has ended. */
+int fz_spawn(char *const argv[], const char *err_path, unsigned alarm_s, bool perturb);
 /* An executor's stderr holds a sanitizer report. */
 bool fz_sanitizer_report(const char *err_path);
 /* 0 when the observation files agree, else 1 with res's call and message. */
