@@ -13,11 +13,13 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 /* The executor's process for seeds first .. first+count-1; returns when
- * it has ended, however. */
-static void run_batch_process(const fz_runner *r, const char *exe, const char *dir, unsigned long long first,
+ * it has ended, however: true when it exited with status 0 and left no
+ * sanitizer report of its own (a leak report comes at exit). */
+static bool run_batch_process(const fz_runner *r, const char *exe, const char *dir, unsigned long long first,
                               size_t count, size_t calls)
 {
     char seed_text[32], count_text[32], calls_text[32], timeout_text[32], err[PATH_MAX + 16];
@@ -28,7 +30,8 @@ static void run_batch_process(const fz_runner *r, const char *exe, const char *d
     snprintf(err, sizeof err, "%s/process.err", dir);
     char *argv[] = {(char *)exe,   "--seed", seed_text,  "--calls",  calls_text, "--count",
                     count_text,    "--dir",  (char *)dir, "--timeout", timeout_text, NULL};
-    fz_spawn(argv, err, 0, true);
+    int status = fz_spawn(argv, err, 0, true);
+    return WIFEXITED(status) && WEXITSTATUS(status) == 0 && !fz_sanitizer_report(err);
 }
 
 /* Which seeds' sequences ran to their end (DIR/done, one seed a line). */
@@ -47,16 +50,22 @@ static void read_done(const char *dir, unsigned long long first, size_t count, b
 }
 
 /* Run the batch through one executor, a new process after each sequence
- * that ended its process; done[k]: sequence k ran to its end. */
+ * that ended its process; done[k]: sequence k ran to its end in a process
+ * that ended well.  A process that failed after its last sequence (at
+ * exit) leaves all of its sequences not done, to be judged alone. */
 static void run_batch(const fz_runner *r, const char *exe, const char *dir, unsigned long long first, size_t count,
                       size_t calls, bool *done)
 {
     size_t start = 0;
     while (start < count) {
-        run_batch_process(r, exe, dir, first + start, count - start, calls);
+        size_t process_first = start;
+        bool ended_well = run_batch_process(r, exe, dir, first + start, count - start, calls);
         read_done(dir, first, count, done);
         while (start < count && done[start])
             start++;
+        if (start == count && !ended_well)
+            for (size_t k = process_first; k < count; k++)
+                done[k] = false;
         start++; /* the sequence its process died on, if any */
     }
 }

@@ -285,7 +285,11 @@ static void find_executors(fz_runner *r, const char *argv0)
     char *slash = strrchr(self, '/');
     if (slash)
         *slash = 0;
-    snprintf(r->litgl, sizeof r->litgl, "%s/fuzz-exec-litgl", self);
+    const char *executor = getenv("LITGL_FUZZ_EXECUTOR");
+    if (executor && *executor)
+        snprintf(r->litgl, sizeof r->litgl, "%s", executor);
+    else
+        snprintf(r->litgl, sizeof r->litgl, "%s/fuzz-exec-litgl", self);
     /* The reference may come from another build: under the sanitizers,
      * Mesa alone reports its own heap errors on almost every sequence (the
      * interceptors see them), which would make every sequence a skip. */
@@ -298,7 +302,8 @@ static void find_executors(fz_runner *r, const char *argv0)
 
 /* Count and report a sequence's verdict; minimize a failure. */
 static void judge(const fz_runner *r, unsigned long long s, size_t calls, const fz_result *res, const char *out,
-                  int minimize_seconds, unsigned long long *skipped, unsigned long long *failures)
+                  int minimize_seconds, unsigned long long *skipped, unsigned long long *failures,
+                  unsigned long long *differences)
 {
     if (res->verdict == FZ_SKIP) {
         (*skipped)++;
@@ -308,6 +313,7 @@ static void judge(const fz_runner *r, unsigned long long s, size_t calls, const 
     if (res->verdict == FZ_PASS)
         return;
     (*failures)++;
+    *differences += res->verdict == FZ_DIFFERENCE;
     fprintf(stderr, "fuzz-run: seed %llu (%zu calls): %s: %s\n", s, calls, fz_verdict_name(res->verdict),
             res->message);
     char err[PATH_MAX + 16];
@@ -330,6 +336,7 @@ int main(int argc, char **argv)
     unsigned long long seed = 1, total = 100000, per = 4000, batch = 25;
     const char *out = "fuzz-failures";
     int minimize_seconds = 600;
+    bool expect_differences = false;
     long long mesa_failure_seed = -1;
     fz_runner r = {.timeout = 60};
     find_executors(&r, argv[0]);
@@ -337,6 +344,10 @@ int main(int argc, char **argv)
         const char *a = argv[k], *v = k + 1 < argc ? argv[k + 1] : NULL;
         if (!strcmp(a, "--no-minimize")) {
             minimize_seconds = 0;
+            continue;
+        }
+        if (!strcmp(a, "--expect-differences")) {
+            expect_differences = true;
             continue;
         }
         if (!v) {
@@ -362,7 +373,8 @@ int main(int argc, char **argv)
             minimize_seconds = atoi(v);
         else {
             fprintf(stderr, "usage: fuzz-run [--seed S] [--calls N] [--per-sequence M] [--out DIR] "
-                            "[--timeout SECONDS] [--minimize-seconds T] [--no-minimize] [--batch B]\n");
+                            "[--timeout SECONDS] [--minimize-seconds T] [--no-minimize] [--batch B] "
+                            "[--expect-differences]\n");
             return 2;
         }
     }
@@ -390,7 +402,7 @@ int main(int argc, char **argv)
     }
     struct timespec t0, t1;
     clock_gettime(CLOCK_MONOTONIC, &t0);
-    unsigned long long done = 0, sequences = 0, skipped = 0, failures = 0, batch_only = 0;
+    unsigned long long done = 0, sequences = 0, skipped = 0, failures = 0, differences = 0, batch_only = 0;
     fz_result results[BATCH_LIMIT];
     bool only[BATCH_LIMIT];
     for (unsigned long long s = seed; done < total;) {
@@ -410,7 +422,7 @@ int main(int argc, char **argv)
                 batch_only++;
                 fprintf(stderr, "fuzz-run: seed %llu failed in a batch only (passes in processes of its own)\n", s);
             }
-            judge(&r, s, calls, &results[k], out, minimize_seconds, &skipped, &failures);
+            judge(&r, s, calls, &results[k], out, minimize_seconds, &skipped, &failures, &differences);
         }
     }
     clock_gettime(CLOCK_MONOTONIC, &t1);
@@ -428,6 +440,20 @@ int main(int argc, char **argv)
         /* Nothing was compared: a run that cannot fail is no pass. */
         fprintf(stderr, "fuzz-run: every sequence was skipped (Mesa alone failed on each); nothing compared\n");
         return 1;
+    }
+    if (expect_differences) {
+        /* A run known to differ from Mesa still fails on a crash, a
+         * sanitizer report or a timeout, and once nothing differs (it is
+         * then an ordinary fixed-seed run). */
+        if (failures > differences) {
+            printf("fuzz-run: %llu failures are not differences\n", failures - differences);
+            return 1;
+        }
+        if (!differences) {
+            printf("fuzz-run: no difference left: drop --expect-differences\n");
+            return 1;
+        }
+        return 0;
     }
     return failures ? 1 : 0;
 }

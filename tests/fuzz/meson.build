@@ -26,17 +26,22 @@ test('fuzz-fixed', fuzz_run,
   suite: 'fuzz',
   timeout: 300)
 
-# Seeds 1..10 still find the open differences of tests/fuzz/README.md:
-# an expected failure until they are fixed (then meson reports an
-# unexpected pass, and this becomes a plain test).
+# Seeds 1..10 still find the open differences of tests/fuzz/README.md.
+# --expect-differences: the run passes while its failures are all
+# differences, and fails on a crash, a sanitizer report or a timeout, and
+# once nothing differs (then the option goes, and this is a plain test).
 test('fuzz-open', fuzz_run,
-  args: ['--seed', '1', '--calls', '10000', '--per-sequence', '1000', '--no-minimize',
+  args: ['--seed', '1', '--calls', '10000', '--per-sequence', '1000', '--no-minimize', '--expect-differences',
          '--out', meson.current_build_dir() / 'failures-open'],
   depends: [fuzz_exec_litgl, fuzz_exec_mesa],
   suite: 'fuzz',
-  should_fail: true,
   timeout: 600,
   priority: 30)
+test('fuzz-expect-differences', find_program('test_expect_differences.sh'),
+  args: [fuzz_run, meson.current_build_dir()],
+  depends: [fuzz_exec_litgl, fuzz_exec_mesa],
+  suite: 'fuzz',
+  timeout: 120)
 
 # The bugs the fuzzer found, as regression tests; the same program on
 # OSMesa alone shows that the answers they expect are Mesa's.
