@@ -290,6 +290,24 @@ static bool material_stored(unsigned command, const unsigned char *payload)
     return v >= 0 && v <= 128;
 }
 
+GLenum lgl_cae_compile_error(unsigned command, const unsigned char *payload, size_t bytes)
+{
+    unsigned char padded[16] = {0};
+    memcpy(padded, payload, bytes < sizeof padded ? bytes : sizeof padded);
+    GLenum first;
+    memcpy(&first, padded, sizeof first);
+    if (command == LGL_DL_ERROR)
+        return first;
+    if (command >= LGL_GL_COMMAND_COUNT)
+        return GL_NO_ERROR;
+    cmd_class k = class_of(command);
+    if (k.kind == K_BEGIN && !valid_mode(first))
+        return GL_INVALID_ENUM;
+    if (k.kind == K_MATERIAL && !material_named(padded))
+        return GL_INVALID_ENUM;
+    return GL_NO_ERROR;
+}
+
 /* Whether a command of kind k compiles the store before it.  One not
  * allowed between glBegin and glEnd, inside the list's primitive, is
  * refused by Mesa's list compiler before anything else: no flush.  Outside
@@ -303,6 +321,13 @@ static bool flushes(const lgl_cae_model *m, enum kind k)
         return false;
     return k == K_FLUSH || k == K_END || k == K_VERTEX || k == K_ATTRIB || k == K_MULTITEX || k == K_NEUTRAL ||
            k == K_UNPACK; /* a glMaterial: model_record, which sees its arguments */
+}
+
+/* A glVertexAttrib* of a value (its first argument the index), not a
+ * glVertexAttribFormat or the like: those are K_FLUSH. */
+static bool generic_attribute(unsigned command)
+{
+    return class_of(command).kind == K_NEUTRAL && !strncmp(lgl_gl_command_names[command], "glVertexAttrib", 14);
 }
 
 /* The record's role in the store, or -1 when the store does not take it
@@ -332,7 +357,7 @@ static int store_role(const lgl_context *c, unsigned command, const unsigned cha
     case K_NEUTRAL:
         if (!m->in_prim)
             return -1;
-        if (!strncmp(lgl_gl_command_names[command], "glVertexAttrib", 14))
+        if (generic_attribute(command))
             return first >= 16 ? -1 : first == 0 ? R_VERTEX : R_ATTRIB;
         return !strncmp(lgl_gl_command_names[command], "glIndex", 7) ? R_ATTRIB : R_OTHER;
     case K_DRAW_MARK: /* an array draw outside the block goes into the store */

@@ -71,6 +71,11 @@ void lgl_cae_before_record(struct lgl_context *c, unsigned command);
 void lgl_cae_end_list(struct lgl_context *c);
 /* Context end: the model's memory. */
 void lgl_cae_free(lgl_cae_model *m);
+/* The error Mesa's list compiler records for a list's record (command, its
+ * payload of bytes) without compiling its vertex store first (a glBegin of
+ * a bad mode, a glMaterial of a bad face or name, litgl's error records),
+ * or GL_NO_ERROR. */
+GLenum lgl_cae_compile_error(unsigned command, const unsigned char *payload, size_t bytes);
 /* For the entry points of compiled commands: lgl_cae_mark before the
  * command is recorded, lgl_cae_deferred after: whether what it recorded
  * went into Mesa's vertex store, to run later (the command is then not

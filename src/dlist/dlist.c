@@ -162,27 +162,34 @@ static size_t block_end(const lgl_dlist *l, size_t at)
     return l->size;
 }
 
-/* Whether the records in [at, end) give a vertex (a glVertex, or what a
- * glArrayElement or a list's array draw records). */
-static bool block_has_vertex(const lgl_dlist *l, size_t at, size_t end)
-{
-    for (; at < end; at = next_record(l, at)) {
-        uint32_t command;
-        memcpy(&command, l->data + at, sizeof command);
-        if (command < LGL_GL_COMMAND_COUNT && !strncmp(lgl_gl_command_names[command], "glVertex", 8) &&
-            lgl_gl_command_names[command][8] >= '2' && lgl_gl_command_names[command][8] <= '4')
-            return true;
-        if (command < LGL_GL_COMMAND_COUNT && !strncmp(lgl_gl_command_names[command], "glVertexAttrib", 14))
-            return true; /* attribute 0 is a vertex; the rest are rare enough */
-    }
-    return false;
-}
-
 static bool begin_mode_valid(const lgl_dlist *l, size_t at)
 {
     GLenum mode;
     memcpy(&mode, l->data + at + 8, sizeof mode);
     return lgl_valid_mode(mode);
+}
+
+/* The errors of the records from `at` on that Mesa's list holds ahead of
+ * the vertex node they follow: its list compiler records a compile error
+ * (lgl_cae_compile_error) without compiling the vertex store first, which
+ * goes on through later glBegin/glEnd blocks.
+ * Raised before the node's own error, they are the one GL keeps. */
+static void raise_errors_ahead_of_node(lgl_context *c, const lgl_dlist *l, size_t at)
+{
+    for (; at < l->size; at = next_record(l, at)) {
+        uint32_t head[2];
+        memcpy(head, l->data + at, sizeof head);
+        GLenum error = lgl_cae_compile_error(head[0], l->data + at + 8, head[1]);
+        if (error != GL_NO_ERROR) {
+            lgl_state_error(&c->st, error);
+        } else if (head[0] == LGL_GL_Begin) {
+            at = block_end(l, at); /* a block of the same node */
+            if (at >= l->size)
+                return;
+        } else {
+            return;
+        }
+    }
 }
 
 static void replay(lgl_context *c, lgl_dlist *l)
@@ -215,11 +222,13 @@ static void replay(lgl_context *c, lgl_dlist *l)
              * list's own block is not this: Mesa compiled it as an error
              * and the list's glEnd still ends the block. */
             size_t end = block_end(l, at);
-            /* Mesa's list holds no empty block, but it keeps a node for a
-             * primitive still open at glEndList (piglit
-             * gl-1.0-dlist-beginend's separate glBegin list). */
-            if (end >= l->size || block_has_vertex(l, at, end))
-                lgl_state_error(&c->st, GL_INVALID_OPERATION);
+            /* Any block is a node, an empty one or one with attributes
+             * only too (test_dlist_draws), as is a primitive still open
+             * at glEndList (piglit gl-1.0-dlist-beginend's separate
+             * glBegin list). */
+            if (end < l->size)
+                raise_errors_ahead_of_node(c, l, next_record(l, end));
+            lgl_state_error(&c->st, GL_INVALID_OPERATION);
             at = end;
             if (at >= l->size)
                 break;

@@ -150,6 +150,102 @@ static void s_open_begin_list(dc_result *r)
     dc_pixel(r, "centre", DC_W / 2, DC_H / 2);
 }
 
+/* A list's closed block called between the program's glBegin and glEnd
+ * is GL_INVALID_OPERATION whatever it holds: an empty block, one with an
+ * attribute only (litgl raised nothing for those: it took a block
+ * without a vertex for no node of Mesa's).  An error Mesa's list
+ * compiler records without compiling its vertex store first (a glBegin of
+ * a bad mode, a glMaterial of a bad name, not a glLight's bad value) comes
+ * ahead of the block's node: it is the error GL keeps. */
+static void s_blocks_in_begin(dc_result *r)
+{
+    PROC(PFNGLVERTEXATTRIB2FPROC, glVertexAttrib2f);
+    glNewList(1, GL_COMPILE);
+    glBegin(GL_POINTS);
+    glVertexAttrib2f_(1, 0.5f, 0.5f);
+    glEnd();
+    glEndList();
+    glNewList(2, GL_COMPILE);
+    glBegin(GL_POINTS);
+    glVertexAttrib2f_(0, 0.5f, 0.5f);
+    glEnd();
+    glEndList();
+    glBegin(GL_POINTS);
+    glCallList(1);
+    glEnd();
+    dc_error(r, "attribute 1 block inside glBegin");
+    glBegin(GL_POINTS);
+    glCallList(2);
+    glEnd();
+    dc_error(r, "attribute 0 block inside glBegin");
+    glNewList(3, GL_COMPILE);
+    glBegin(GL_POINTS);
+    glColor3f(1, 0, 0);
+    glEnd();
+    glEndList();
+    glBegin(GL_POINTS);
+    glCallList(3);
+    glEnd();
+    dc_error(r, "colour block inside glBegin");
+    glNewList(4, GL_COMPILE);
+    glBegin(GL_POINTS);
+    glEnd();
+    glEndList();
+    glBegin(GL_POINTS);
+    glCallList(4);
+    glEnd();
+    dc_error(r, "empty block inside glBegin");
+    glNewList(5, GL_COMPILE);
+    glBegin(GL_LINE_STRIP);
+    glEnd();
+    glEndList();
+    glBegin(GL_QUADS);
+    glCallList(5);
+    glEnd();
+    dc_error(r, "empty line strip block inside glBegin");
+    glNewList(6, GL_COMPILE);
+    glBegin(GL_LINE_STRIP);
+    glEnd();
+    glBegin(GL_TEXTURE_2D);
+    glVertex2i(2, 1);
+    glEnd();
+    glEndList();
+    glBegin(GL_QUADS);
+    glCallList(6);
+    glEnd();
+    dc_error(r, "empty line strip block, bad begin inside glBegin");
+    glNewList(7, GL_COMPILE);
+    glBegin(GL_LINE_STRIP);
+    glEnd();
+    glColor3f(1, 1, 1);
+    glEndList();
+    glBegin(GL_QUADS);
+    glCallList(7);
+    glEnd();
+    dc_error(r, "empty line strip block, colour");
+    static const GLfloat v[4] = {0.1f, 0.8f, 0.2f, 0.1f};
+    glNewList(8, GL_COMPILE);
+    glBegin(GL_TRIANGLES);
+    glVertex2f(0, 0);
+    glEnd();
+    glMaterialfv(GL_BACK, 0x68, v);
+    glEndList();
+    glBegin(GL_QUADS);
+    glCallList(8);
+    glEnd();
+    dc_error(r, "block, bad glMaterial");
+    glNewList(9, GL_COMPILE);
+    glBegin(GL_TRIANGLES);
+    glVertex2f(0, 0);
+    glEnd();
+    glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, -1);
+    glEndList();
+    glBegin(GL_QUADS);
+    glCallList(9);
+    glEnd();
+    dc_error(r, "block, bad glLight");
+}
+
 /* Base vertex: the indices are offset before the arrays are read. */
 static void s_base_vertex(dc_result *r)
 {
@@ -428,6 +524,7 @@ int main(int argc, char **argv)
     bad += dc_compare("primitive restart", s_restart);
     bad += dc_compare("glBegin/glEnd rule at the call", s_begin_end_rule);
     bad += dc_compare("open glBegin list inside glBegin", s_open_begin_list);
+    bad += dc_compare("list blocks inside glBegin", s_blocks_in_begin);
     bad += dc_compare("base vertex", s_base_vertex);
     bad += dc_compare("lit quads", s_lit_quads);
     bad += dc_compare("current attributes after a list of arrays", s_current_after_arrays);
