@@ -65,6 +65,52 @@ static int run(const dep_case *c, const t_mesh *base)
     return 0;
 }
 
+/* A glMaterial given after a GL_COMPILE_AND_EXECUTE list's block, outside
+ * any block, does not light that block: GL executes the list's commands
+ * as they are compiled.  Mesa 22.3 runs the glMaterial at once but the
+ * block only when its vertex store is compiled after it, and lights the
+ * block with the later material (a call of the list afterwards is right:
+ * the store's node comes before the material there).  Returns the centre
+ * pixel's red and green. */
+static void cae_block_then_material(bool mesa, int rg[2])
+{
+    void *ctx = t_context_open(16, 16);
+    litglParameteri(LITGL_BYPASS, mesa ? GL_TRUE : GL_FALSE);
+    static const GLfloat green[4] = {0, 1, 0, 1}, red[4] = {1, 0, 0, 1};
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, green);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glNewList(1, GL_COMPILE_AND_EXECUTE);
+    glBegin(GL_QUADS);
+    glNormal3f(0, 0, 1);
+    glVertex2f(-1, -1);
+    glVertex2f(1, -1);
+    glVertex2f(1, 1);
+    glVertex2f(-1, 1);
+    glEnd();
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, red);
+    glEndList();
+    GLubyte px[4];
+    glReadPixels(8, 8, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    rg[0] = px[0];
+    rg[1] = px[1];
+    litglParameteri(LITGL_BYPASS, GL_FALSE);
+    t_context_close(ctx);
+}
+
+static void cae_material_order(void)
+{
+    int ours[2], mesa[2];
+    cae_block_then_material(false, ours);
+    cae_block_then_material(true, mesa);
+    /* green diffuse 0.8 x light 1 plus ambient 0.2 x 0.2 on red */
+    T_CHECK(ours[1] >= 250 && ours[0] <= 12, "C&E block then glMaterial: litgl red %d green %d, expected green", ours[0],
+            ours[1]);
+    printf("  %-36s litgl red %3d green %3d   Mesa red %3d green %3d\n", "C&E block, then glMaterial", ours[0],
+           ours[1], mesa[0], mesa[1]);
+}
+
 int main(void)
 {
     t_mesh mesh;
@@ -188,6 +234,8 @@ int main(void)
     run(&at_eye, &eye);
     free(eye.pos);
     free(eye.nrm);
+
+    cae_material_order();
 
     t_mesh_free(&mesh);
     printf("%s (%d failures)\n", t_failures ? "FAILED" : "ok", t_failures);
