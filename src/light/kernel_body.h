@@ -391,24 +391,25 @@ LGL_INLINE V KN(rcp)(V x) { return C(1) / x; }
  * of floats at a time (memcpy: the batch arrays have no alignment). */
 static void KN(load_component)(REAL *dst, const float *src, size_t start, int n, int padded, REAL pad)
 {
-    int i = 0;
-    if (src) {
+    /* The pad first, in whole vectors from the one holding value n on;
+     * the values then overwrite its lanes below n. */
+    for (int j = n / VN * VN; j < padded; j += VN)
+        *(V *)&dst[j] = VS(pad);
+    if (!src)
+        return;
 #if REAL_DOUBLE
-        typedef float vhalf __attribute__((vector_size(LGL_VBYTES / 2)));
-        for (; i + VN <= n; i += VN) {
-            vhalf h;
-            memcpy(&h, src + start + (size_t)i, sizeof h);
-            *(V *)&dst[i] = __builtin_convertvector(h, V);
-        }
-        for (; i < n; i++)
-            dst[i] = (REAL)src[start + (size_t)i];
-#else
-        memcpy(dst, src + start, (size_t)n * sizeof *dst);
-        i = n;
-#endif
+    typedef float vhalf __attribute__((vector_size(LGL_VBYTES / 2)));
+    int i = 0;
+    for (; i + VN <= n; i += VN) {
+        vhalf h;
+        memcpy(&h, src + start + (size_t)i, sizeof h);
+        *(V *)&dst[i] = __builtin_convertvector(h, V);
     }
-    for (; i < padded; i++)
-        dst[i] = pad;
+    for (; i < n; i++)
+        dst[i] = (REAL)src[start + (size_t)i];
+#else
+    memcpy(dst, src + start, (size_t)n * sizeof *dst);
+#endif
 }
 
 static void KN(load_block)(const lgl_vertex_batch *in, size_t start, int n, bool colours, struct KN(block) *b)
@@ -780,27 +781,60 @@ static void KN(fast_vertices)(const struct lgl_plan_private *pp, struct KN(block
     }
 }
 
-/* sum += a k_amb + diffuse k_dif for one face. */
-LGL_INLINE void KN(fast_accumulate)(struct KN(block) *b, int j, const PLT *pl, const PFT *f, int face, V a,
-                                    V diffuse, V specular, bool has_spec)
+/* A light's coefficients for one face, read from the plan once per light
+ * rather than per vector (the block's stores may alias the plan, so the
+ * compiler cannot hoist them): the light x material products, unless
+ * colour material replaces a term by the vertex colour times the light
+ * colour, which stays per vertex. */
+struct KN(coef) {
+    V k[3][3]; /* [LGL_TERM_*][channel] */
+    unsigned cm;
+};
+
+LGL_INLINE void KN(coef_init)(const PLT *pl, const PFT *f, int face, struct KN(coef) *q)
 {
-    const V col[4] = {b->col[0][j], b->col[1][j], b->col[2][j], b->col[3][j]};
+    q->cm = f->cm;
+    for (int t = 0; t < 3; t++)
+        for (int c = 0; c < 3; c++)
+            q->k[t][c] = VS(pl->product[face][t][c]);
+}
+
+/* The coefficient of term at vector j, as KN(coefficient) computes it. */
+LGL_INLINE V KN(coef_at)(const struct KN(coef) *q, const PLT *pl, const struct KN(block) *b, int j, int term,
+                         unsigned cm_bit, int c)
+{
+    return (q->cm & cm_bit) ? b->col[c][j] * C(pl->colour[term][c]) : q->k[term][c];
+}
+
+/* sum += a k_amb + diffuse k_dif for one face.  One test of the colour
+ * material bits per vector, not one per coefficient: without colour
+ * material every coefficient is the hoisted constant. */
+LGL_INLINE void KN(fast_accumulate)(struct KN(block) *b, int j, const PLT *pl, const struct KN(coef) *q, int face,
+                                    V a, V diffuse)
+{
+    if (!(q->cm & (LGL_CMP_AMBIENT | LGL_CMP_DIFFUSE))) {
+        UNROLLED for (int c = 0; c < 3; c++)
+            b->sum[face][c][j] += a * q->k[LGL_TERM_AMBIENT][c] + diffuse * q->k[LGL_TERM_DIFFUSE][c];
+        return;
+    }
     for (int c = 0; c < 3; c++) {
-        V ka = KN(coefficient)(pl, f, face, LGL_TERM_AMBIENT, LGL_CMP_AMBIENT, col, c);
-        V kd = KN(coefficient)(pl, f, face, LGL_TERM_DIFFUSE, LGL_CMP_DIFFUSE, col, c);
+        V ka = KN(coef_at)(q, pl, b, j, LGL_TERM_AMBIENT, LGL_CMP_AMBIENT, c);
+        V kd = KN(coef_at)(q, pl, b, j, LGL_TERM_DIFFUSE, LGL_CMP_DIFFUSE, c);
         b->sum[face][c][j] += a * ka + diffuse * kd;
-        if (has_spec)
-            b->spec[face][c][j] += specular * KN(coefficient)(pl, f, face, LGL_TERM_SPECULAR, LGL_CMP_SPECULAR, col, c);
     }
 }
 
 /* spec += specular k_spec for one face. */
-LGL_INLINE void KN(fast_accumulate_specular)(struct KN(block) *b, int j, const PLT *pl, const PFT *f, int face,
-                                             V specular)
+LGL_INLINE void KN(fast_accumulate_specular)(struct KN(block) *b, int j, const PLT *pl, const struct KN(coef) *q,
+                                             int face, V specular)
 {
-    const V col[4] = {b->col[0][j], b->col[1][j], b->col[2][j], b->col[3][j]};
+    if (!(q->cm & LGL_CMP_SPECULAR)) {
+        UNROLLED for (int c = 0; c < 3; c++)
+            b->spec[face][c][j] += specular * q->k[LGL_TERM_SPECULAR][c];
+        return;
+    }
     for (int c = 0; c < 3; c++)
-        b->spec[face][c][j] += specular * KN(coefficient)(pl, f, face, LGL_TERM_SPECULAR, LGL_CMP_SPECULAR, col, c);
+        b->spec[face][c][j] += specular * KN(coef_at)(q, pl, b, j, LGL_TERM_SPECULAR, LGL_CMP_SPECULAR, c);
 }
 
 /* Phong's specular (lighting.md, "Specular model"; the reference's
@@ -843,6 +877,9 @@ LGL_INLINE void KN(fast_light)(const struct lgl_plan_private *pp, const PLT *pl,
     REAL Px = pl->position[0], Py = pl->position[1], Pz = pl->position[2], Pw = pl->position[3];
     REAL sx = -pl->spot_direction[0], sy = -pl->spot_direction[1], sz = -pl->spot_direction[2];
     int nv = b->nv;
+    struct KN(coef) q[2];
+    KN(coef_init)(pl, f0, 0, &q[0]);
+    KN(coef_init)(pl, f1, 1, &q[1]); /* read only when two-sided */
 
     /* 1. L and the attenuation (positional lights) */
     for (int j = 0; POS && j < nv; j++) {
@@ -884,9 +921,9 @@ LGL_INLINE void KN(fast_light)(const struct lgl_plan_private *pp, const PLT *pl,
         if (POS)
             lx = b->tlx[j], ly = b->tly[j], lz = b->tlz[j], a = b->ta[j];
         V ndl = nx * lx + ny * ly + nz * lz;
-        KN(fast_accumulate)(b, j, pl, f0, 0, a, a * v_max(ndl, VS(0)), VS(0), false);
+        KN(fast_accumulate)(b, j, pl, &q[0], 0, a, a * v_max(ndl, VS(0)));
         if (two)
-            KN(fast_accumulate)(b, j, pl, f1, 1, a, a * v_max(-ndl, VS(0)), VS(0), false);
+            KN(fast_accumulate)(b, j, pl, &q[1], 1, a, a * v_max(-ndl, VS(0)));
         if (!SPEC)
             continue;
         b->tndl[j] = ndl;
@@ -928,7 +965,7 @@ LGL_INLINE void KN(fast_light)(const struct lgl_plan_private *pp, const PLT *pl,
             EACH {
                 /* f_i: diffuse squashes specular */
                 V s = v_sel(C(sign) * b->tndl[j + k] > C(0), b->ta[j + k] * sp[k], VS(0));
-                KN(fast_accumulate_specular)(b, j + k, pl, f, face, s);
+                KN(fast_accumulate_specular)(b, j + k, pl, &q[face], face, s);
             }
         }
     }
@@ -942,13 +979,17 @@ LGL_INLINE void KN(fast_light)(const struct lgl_plan_private *pp, const PLT *pl,
  * n.L of 0, so that they compute nothing that is not 0 (never stored). */
 static void KN(zero_pow_tail)(struct KN(block) *b)
 {
-    for (int j = b->nv; j < b->nvp; j++) {
-        b->tlx[j] = b->tly[j] = b->tlz[j] = b->ta[j] = b->tndl[j] = VS(0);
-        b->tq[0][j] = b->tq[1][j] = VS(0);
-        for (int face = 0; face < 2; face++)
-            for (int c = 0; c < 3; c++)
-                b->spec[face][c][j] = VS(0);
-    }
+    /* nvp - nv < PW = 2: at most one vector, stored directly (as a loop
+     * over j it was compiled into a dozen memset calls per batch). */
+    _Static_assert(PW == 2, "zero_pow_tail clears one vector");
+    if (b->nv == b->nvp)
+        return;
+    int j = b->nv;
+    b->tlx[j] = b->tly[j] = b->tlz[j] = b->ta[j] = b->tndl[j] = VS(0);
+    b->tq[0][j] = b->tq[1][j] = VS(0);
+    for (int face = 0; face < 2; face++)
+        for (int c = 0; c < 3; c++)
+            b->spec[face][c][j] = VS(0);
 }
 
 static void KN(fast_lights)(const struct lgl_plan_private *pp, struct KN(block) *b)
@@ -996,8 +1037,13 @@ void KN(lgl_kernel)(const lgl_plan *plan, const lgl_vertex_batch *in, lgl_lit_ba
     _Alignas(64) struct KN(block) b;
     VI all = (VI)VS(0) == (VI)VS(0);
     unsigned csr = _mm_getcsr();
+    /* Without colour material the colours are never used (cm is 0), but
+     * the general path reads them: 1, over the vectors the first (the
+     * largest) block loads. */
+    int used = in->count >= BLOCK ? NV : (int)(in->count + VN - 1) / VN;
+    used = (used + PW - 1) / PW * PW;
     if (!colours)
-        for (int j = 0; j < NV; j++)
+        for (int j = 0; j < used; j++)
             for (int c = 0; c < 4; c++)
                 b.col[c][j] = VS(1);
     for (size_t start = 0; start < in->count; start += BLOCK) {

@@ -280,12 +280,13 @@ static int light_variant(unsigned bits)
 /* fmax(m, |v[i]|) over v, written as a comparison (fmax is a libm call
  * here): m is never NaN, and a NaN |v[i]| compares false and is skipped,
  * as fmax skips it. */
-static double max_abs(const double *v, int n)
+static inline double max_abs(const double *v, int n)
 {
     /* two lanes of the same comparison, then across them */
     v2d m = {0.0, 0.0};
     int i = 0;
-    for (; i + 2 <= n; i += 2) {
+    _Pragma("GCC unroll 9") for (; i + 2 <= n; i += 2)
+    {
         v2d a = v2d_abs(v2d_load(v + i));
         v2l gt = a > m; /* false for NaN: skipped */
         m = (v2d)(((v2l)a & gt) | ((v2l)m & ~gt));
@@ -326,21 +327,30 @@ static bool plan_fast_path(const struct lgl_plan_private *p)
 
 /* ---- the float copy ----------------------------------------------------- */
 
-static void to_float_n(float *dst, const double *src, int n)
+/* to_float of n values, two at a time and without a branch per pair:
+ * values beyond +-FLT_MAX are converted as 0, then replaced by +-Inf, so
+ * no conversion leaves float's range.  Inline: it is called with a
+ * constant n at each site of the per-object plan update. */
+typedef int v2i __attribute__((vector_size(8)));
+
+static inline v2f to_float2(v2d x)
+{
+    v2l hi = x > FLT_MAX, lo = x < -FLT_MAX; /* false for NaN: it converts as itself */
+    v2f f = __builtin_convertvector((v2d)((v2l)x & ~(hi | lo)), v2f);
+    v2i hi32 = __builtin_convertvector(hi, v2i), lo32 = __builtin_convertvector(lo, v2i);
+    const v2i inf = {0x7f800000, 0x7f800000}, ninf = {(int)0xff800000u, (int)0xff800000u};
+    return (v2f)(((v2i)f & ~(hi32 | lo32)) | (hi32 & inf) | (lo32 & ninf));
+}
+
+static inline void to_float_n(float *dst, const double *src, int n)
 {
     int i = 0;
-    for (; i + 2 <= n; i += 2) {
-        v2d x = v2d_load(src + i);
-        v2l big = v2d_abs(x) > FLT_MAX; /* false for NaN: it converts as itself */
-        if (big[0] | big[1]) {
-            dst[i] = to_float(src[i]);
-            dst[i + 1] = to_float(src[i + 1]);
-        } else {
-            v2f f = __builtin_convertvector(x, v2f);
-            memcpy(dst + i, &f, sizeof f);
-        }
+    _Pragma("GCC unroll 9") for (; i + 2 <= n; i += 2)
+    {
+        v2f f = to_float2(v2d_load(src + i));
+        memcpy(dst + i, &f, sizeof f);
     }
-    for (; i < n; i++)
+    if (i < n)
         dst[i] = to_float(src[i]);
 }
 
