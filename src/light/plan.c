@@ -191,7 +191,9 @@ static unsigned cm_bit(int term)
 }
 
 /* The light x material products of the terms in `terms` (bit per
- * LGL_TERM_*), both faces: plan_fast_path reads them all. */
+ * LGL_TERM_*), of the faces lit: the back face's only when two-sided
+ * (nothing reads them otherwise; left 0, as lgl_plan_compile's memset
+ * leaves them, so a kept plan stays equal to a fresh one). */
 static void light_products(const lgl_env *env, const lgl_light_params *l, struct lgl_plan_light_d *pl,
                            unsigned terms)
 {
@@ -201,7 +203,7 @@ static void light_products(const lgl_env *env, const lgl_light_params *l, struct
         const double *light = light_colour(l, term);
         for (int c = 0; c < 3; c++)
             pl->colour[term][c] = lgl_finite_or_zero(light[c]);
-        for (int face = 0; face < 2; face++) {
+        for (int face = 0; face < (env->two_side ? 2 : 1); face++) {
             const double *material = material_colour(&env->material[face], term);
             for (int c = 0; c < 3; c++)
                 pl->product[face][term][c] = pl->colour[term][c] * lgl_finite_or_zero(material[c]);
@@ -319,7 +321,10 @@ static bool plan_fast_path(const struct lgl_plan_private *p)
                 return false; /* att may be +Inf: saturation needs the clamp */
             att = 1.0 / pl->k[0];
         }
-        double k = max_of(max_abs(&pl->product[0][0][0], 18), FAST_COLOUR_BOUND * max_abs(&pl->colour[0][0], 9));
+        /* the faces lit: [face][term][rgb], 9 a face */
+        double products = (p->bits & LGL_PLAN_TWO_SIDE) ? max_abs(&pl->product[0][0][0], 18)
+                                                        : max_abs(&pl->product[0][0][0], 9);
+        double k = max_of(products, FAST_COLOUR_BOUND * max_abs(&pl->colour[0][0], 9));
         coefficient = max_of(coefficient, att * k);
     }
     return 1.3 * coefficient <= LGL_LIGHT_BIG / 64.0;
@@ -554,7 +559,7 @@ static bool update_materials(lgl_plan *plan, const lgl_env *env)
         struct lgl_plan_light_f *f = &p->f.light[k];
         f->bits = d->light[k].bits;
         f->variant = d->light[k].variant;
-        for (int face = 0; face < 2; face++)
+        for (int face = 0; face < (env->two_side ? 2 : 1); face++)
             to_float_n(f->product[face][lo], d->light[k].product[face][lo], n);
     }
     memcpy(plan->env.material, env->material, sizeof plan->env.material);
