@@ -191,7 +191,9 @@ static unsigned cm_bit(int term)
 }
 
 /* The light x material products of the terms in `terms` (bit per
- * LGL_TERM_*), both faces: plan_fast_path reads them all. */
+ * LGL_TERM_*), of the faces lit: the back face's only when two-sided
+ * (nothing reads them otherwise; left 0, as lgl_plan_compile's memset
+ * leaves them, so a kept plan stays equal to a fresh one). */
 static void light_products(const lgl_env *env, const lgl_light_params *l, struct lgl_plan_light_d *pl,
                            unsigned terms)
 {
@@ -201,7 +203,7 @@ static void light_products(const lgl_env *env, const lgl_light_params *l, struct
         const double *light = light_colour(l, term);
         for (int c = 0; c < 3; c++)
             pl->colour[term][c] = lgl_finite_or_zero(light[c]);
-        for (int face = 0; face < 2; face++) {
+        for (int face = 0; face < (env->two_side ? 2 : 1); face++) {
             const double *material = material_colour(&env->material[face], term);
             for (int c = 0; c < 3; c++)
                 pl->product[face][term][c] = pl->colour[term][c] * lgl_finite_or_zero(material[c]);
@@ -280,12 +282,13 @@ static int light_variant(unsigned bits)
 /* fmax(m, |v[i]|) over v, written as a comparison (fmax is a libm call
  * here): m is never NaN, and a NaN |v[i]| compares false and is skipped,
  * as fmax skips it. */
-static double max_abs(const double *v, int n)
+static inline double max_abs(const double *v, int n)
 {
     /* two lanes of the same comparison, then across them */
     v2d m = {0.0, 0.0};
     int i = 0;
-    for (; i + 2 <= n; i += 2) {
+    _Pragma("GCC unroll 9") for (; i + 2 <= n; i += 2)
+    {
         v2d a = v2d_abs(v2d_load(v + i));
         v2l gt = a > m; /* false for NaN: skipped */
         m = (v2d)(((v2l)a & gt) | ((v2l)m & ~gt));
@@ -318,7 +321,10 @@ static bool plan_fast_path(const struct lgl_plan_private *p)
                 return false; /* att may be +Inf: saturation needs the clamp */
             att = 1.0 / pl->k[0];
         }
-        double k = max_of(max_abs(&pl->product[0][0][0], 18), FAST_COLOUR_BOUND * max_abs(&pl->colour[0][0], 9));
+        /* the faces lit: [face][term][rgb], 9 a face */
+        double products = (p->bits & LGL_PLAN_TWO_SIDE) ? max_abs(&pl->product[0][0][0], 18)
+                                                        : max_abs(&pl->product[0][0][0], 9);
+        double k = max_of(products, FAST_COLOUR_BOUND * max_abs(&pl->colour[0][0], 9));
         coefficient = max_of(coefficient, att * k);
     }
     return 1.3 * coefficient <= LGL_LIGHT_BIG / 64.0;
@@ -326,21 +332,30 @@ static bool plan_fast_path(const struct lgl_plan_private *p)
 
 /* ---- the float copy ----------------------------------------------------- */
 
-static void to_float_n(float *dst, const double *src, int n)
+/* to_float of n values, two at a time and without a branch per pair:
+ * values beyond +-FLT_MAX are converted as 0, then replaced by +-Inf, so
+ * no conversion leaves float's range.  Inline: it is called with a
+ * constant n at each site of the per-object plan update. */
+typedef int v2i __attribute__((vector_size(8)));
+
+static inline v2f to_float2(v2d x)
+{
+    v2l hi = x > FLT_MAX, lo = x < -FLT_MAX; /* false for NaN: it converts as itself */
+    v2f f = __builtin_convertvector((v2d)((v2l)x & ~(hi | lo)), v2f);
+    v2i hi32 = __builtin_convertvector(hi, v2i), lo32 = __builtin_convertvector(lo, v2i);
+    const v2i inf = {0x7f800000, 0x7f800000}, ninf = {(int)0xff800000u, (int)0xff800000u};
+    return (v2f)(((v2i)f & ~(hi32 | lo32)) | (hi32 & inf) | (lo32 & ninf));
+}
+
+static inline void to_float_n(float *dst, const double *src, int n)
 {
     int i = 0;
-    for (; i + 2 <= n; i += 2) {
-        v2d x = v2d_load(src + i);
-        v2l big = v2d_abs(x) > FLT_MAX; /* false for NaN: it converts as itself */
-        if (big[0] | big[1]) {
-            dst[i] = to_float(src[i]);
-            dst[i + 1] = to_float(src[i + 1]);
-        } else {
-            v2f f = __builtin_convertvector(x, v2f);
-            memcpy(dst + i, &f, sizeof f);
-        }
+    _Pragma("GCC unroll 9") for (; i + 2 <= n; i += 2)
+    {
+        v2f f = to_float2(v2d_load(src + i));
+        memcpy(dst + i, &f, sizeof f);
     }
-    for (; i < n; i++)
+    if (i < n)
         dst[i] = to_float(src[i]);
 }
 
@@ -544,7 +559,7 @@ static bool update_materials(lgl_plan *plan, const lgl_env *env)
         struct lgl_plan_light_f *f = &p->f.light[k];
         f->bits = d->light[k].bits;
         f->variant = d->light[k].variant;
-        for (int face = 0; face < 2; face++)
+        for (int face = 0; face < (env->two_side ? 2 : 1); face++)
             to_float_n(f->product[face][lo], d->light[k].product[face][lo], n);
     }
     memcpy(plan->env.material, env->material, sizeof plan->env.material);
