@@ -463,18 +463,39 @@ PARITY_VIEWS = ["", "s", "a", "d", "e", "k", "c", "v", "++", "--", "]", "[[", "l
 UNDO = {"+": "-", "-": "+", "]": "[", "[": "]", "l": "h", "h": "l"}
 
 
+def parity_keys():
+    """The keys of the parity run and, per view, the numbers of its litgl
+    and Mesa screenshots.  Each key draws a frame, so the run takes the
+    fewest: the two screenshots of a view are a mode switch apart, the
+    next view starts in the mode the last one ended in, and it is reached
+    from the last by adding keys when it extends it, else by undoing the
+    last.  The same views as a return to the default after each: a view's
+    keys undone give the default picture exactly (the changes scenario)."""
+    keys, shots, mesa, shot = "", [], False, 0
+    last = ""
+    for view in PARITY_VIEWS:
+        if view.startswith(last):
+            keys += view[len(last):]
+        else:
+            keys += "".join(UNDO.get(k, k) for k in reversed(last)) + view
+        keys += "p" + ("2" if mesa else "m") + "p"
+        first, second = shot + 1, shot + 2
+        shots.append((view, second, first) if mesa else (view, first, second))
+        shot += 2
+        mesa = not mesa
+        last = view
+    return keys, shots
+
+
 def parity(tools, scene, size):
     """In every view the keys reach, litgl's picture (float) is Mesa's own
     (bypass, key m) within the slice issue's tolerance."""
-    keys = ""
-    for view in PARITY_VIEWS:
-        undo = "".join(UNDO.get(k, k) for k in reversed(view))
-        keys += view + "p" + "mp" + "2" + undo
+    keys, shots = parity_keys()
     tools.run_demo(["--scene", scene, "--size", size, "--keys", keys])
     failed = []
-    pairs = [(tools.path(f"litgl-demo-{2 * i + 1:03d}.png"),
-              tools.path(f"litgl-demo-{2 * i + 2:03d}.png")) for i in range(len(PARITY_VIEWS))]
-    for view, st in zip(PARITY_VIEWS, tools.compare_many(pairs)):
+    pairs = [(tools.path(f"litgl-demo-{lit:03d}.png"), tools.path(f"litgl-demo-{mesa:03d}.png"))
+             for _, lit, mesa in shots]
+    for (view, _, _), st in zip(shots, tools.compare_many(pairs)):
         print(f"check_demo: {scene} keys {view!r}: litgl vs Mesa: {describe(st)}", flush=True)
         if not st["match"]:
             failed.append(view)
