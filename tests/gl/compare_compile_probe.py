@@ -42,6 +42,9 @@ def filters(only):
     return (["--only", only] if only else []) + (["--kinds", KINDS] if KINDS else [])
 
 
+# Large blocks from the heap, and the heap's top kept (see run()).
+MALLOC_TUNABLES = "glibc.malloc.mmap_threshold=67108864:glibc.malloc.trim_threshold=268435456"
+
 # The key of a failure after the last case: sorted after every case.
 AFTER_LAST = 1 << 30
 
@@ -49,8 +52,13 @@ AFTER_LAST = 1 << 30
 def run(probe, env_extra, only, log, fork=False):
     """{case index: (name, kind, answer)} for every case the probe has."""
     # No rasterizer or lighting threads: a context a case is cheap, and a
-    # forking probe has one thread.
-    env = dict(os.environ, LP_NUM_THREADS="0", LITGL_OVERLAP="0", **env_extra)
+    # forking probe has one thread.  GLIBC_TUNABLES: a case that litgl
+    # replays through immediate mode makes Mesa allocate its 512 KiB vertex
+    # buffer, which glibc maps afresh (and the kernel zeroes page by page)
+    # for every context; kept in the heap it is reused: litgl's run took
+    # 1.57 times less CPU on glColor* (294 cases), 1.17 on glT* (870), and
+    # gave the same 11100 answers.  The sanitizer pass's allocator ignores it.
+    env = dict(os.environ, LP_NUM_THREADS="0", LITGL_OVERLAP="0", GLIBC_TUNABLES=MALLOC_TUNABLES, **env_extra)
     results, start = {}, 0
     while True:
         args = [probe, "--start", str(start)] + filters(only) + (["--fork"] if fork else [])
