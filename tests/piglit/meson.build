@@ -15,6 +15,10 @@ test('piglit-quick', python,
   suite: 'piglit',
   timeout: 600,
   is_parallel: false,
+  # Early, after threads-tsan: meson starts a test that is not parallel
+  # only when every running one has ended, so met later it held the pass
+  # back until the long test then running (compile-probe) ended.
+  priority: 95,
 )
 
 # The selection's rules against piglit's profile (no piglit run).
