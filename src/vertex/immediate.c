@@ -72,6 +72,17 @@ static void backend_list_begin(lgl_context *c, bool execute)
     im->backend_list_executes = execute;
 }
 
+/* Inside its glBegin the backend answers every glGetError with 0: an
+ * error it holds from before the block goes into litgl's latch first, to
+ * stay the first when litgl refuses a command in the block (seeds
+ * 600004, 600014, 600051: glScalef there answered GL_INVALID_OPERATION
+ * ahead of an earlier GL_INVALID_ENUM). */
+static void take_backend_error(lgl_context *c)
+{
+    if (c->st.error == GL_NO_ERROR && !c->bypass && c->gl.GetError) /* bypassed, the backend answers */
+        c->st.error = c->gl.GetError();
+}
+
 void lgl_vertex_begin(lgl_context *c, GLenum mode)
 {
     lgl_immediate *im = &c->imm;
@@ -106,6 +117,8 @@ void lgl_vertex_begin(lgl_context *c, GLenum mode)
         bool cae = c->dl.compiling && c->dl.execute && !c->bypass && (!c->dl.cae.whole || loop);
         if ((im->from_list && mode == GL_QUADS) || cae)
             backend_list_begin(c, cae && !im->from_list);
+        else
+            take_backend_error(c);
         c->gl.Begin(mode);
     }
 }

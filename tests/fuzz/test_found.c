@@ -391,6 +391,28 @@ static void material_error_keeps_store(void)
     get_error();
 }
 
+/* fuzz seeds 600004, 600014, 600051: an error the backend holds from
+ * before an unlit glBegin stays the first when litgl refuses a command
+ * inside the block (glScalef, glColorMaterial): litgl asked the backend
+ * for it inside its glBegin, where Mesa answers 0, and latched its own
+ * GL_INVALID_OPERATION ahead of it. */
+static void backend_error_kept_in_begin(void)
+{
+    static GLfloat buffer[8];
+    glFeedbackBuffer(8, 0x68, buffer);
+    glBegin(GL_TRIANGLES);
+    glScalef(2, 2, 2);
+    glEnd();
+    get_error();
+    get_error();
+    glViewport(0, 0, -1, -1);
+    glBegin(GL_LINE_LOOP);
+    glColorMaterial(GL_FRONT, GL_AMBIENT);
+    glEnd();
+    get_error();
+    get_error();
+}
+
 int main(void)
 {
     static const GLenum none[] = {GL_NO_ERROR};
@@ -429,6 +451,8 @@ int main(void)
         failures++;
         fprintf(stderr, "FAIL material-error-keeps-store: glGenLists answered %u, expected 0\n", gen_in_window);
     }
+    static const GLenum kept[] = {GL_INVALID_ENUM, GL_NO_ERROR, GL_INVALID_VALUE, GL_NO_ERROR};
+    check("backend-error-kept-in-begin", backend_error_kept_in_begin, kept, 4);
     check_color_indexes();
     return failures ? 1 : 0;
 }
