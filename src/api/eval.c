@@ -6,13 +6,19 @@
 
 static bool buffering(const lgl_context *c) { return c->st.in_begin && c->imm.buffering; }
 
+/* An evaluation the backend runs inside an unlit block: its current
+ * values are read back at glEnd (lgl_vertex_end). */
+static void forwarded(lgl_context *c) { c->imm.evaluated = c->imm.evaluated || c->st.in_begin; }
+
 void lgl_h_glEvalCoord1f(GLfloat u)
 {
     lgl_context *c = lgl_cur();
     if (buffering(c))
         lgl_vertex_eval_coord(c, 1, u, 0);
-    else
+    else {
         c->gl.EvalCoord1f(u);
+        forwarded(c);
+    }
 }
 
 void lgl_h_glEvalCoord1d(GLdouble u) { lgl_h_glEvalCoord1f((GLfloat)u); }
@@ -24,8 +30,10 @@ void lgl_h_glEvalCoord2f(GLfloat u, GLfloat v)
     lgl_context *c = lgl_cur();
     if (buffering(c))
         lgl_vertex_eval_coord(c, 2, u, v);
-    else
+    else {
         c->gl.EvalCoord2f(u, v);
+        forwarded(c);
+    }
 }
 
 void lgl_h_glEvalCoord2d(GLdouble u, GLdouble v) { lgl_h_glEvalCoord2f((GLfloat)u, (GLfloat)v); }
@@ -37,8 +45,10 @@ void lgl_h_glEvalPoint1(GLint i)
     lgl_context *c = lgl_cur();
     if (buffering(c))
         lgl_vertex_eval_point(c, 1, i, 0);
-    else
+    else {
         c->gl.EvalPoint1(i);
+        forwarded(c);
+    }
 }
 
 void lgl_h_glEvalPoint2(GLint i, GLint j)
@@ -46,8 +56,10 @@ void lgl_h_glEvalPoint2(GLint i, GLint j)
     lgl_context *c = lgl_cur();
     if (buffering(c))
         lgl_vertex_eval_point(c, 2, i, j);
-    else
+    else {
         c->gl.EvalPoint2(i, j);
+        forwarded(c);
+    }
 }
 
 /* Validation as glEvalMesh's own; true when litgl evaluates the mesh. */

@@ -94,7 +94,20 @@ LGL_VERTEX_FORMS(d, GLdouble)
 
 /* ---- colours ---- */
 
-static void color(float r, float g, float b, float a)
+/* The backend gets an attribute in the program's own size: Mesa's vertex
+ * layout keeps each attribute's size, and an evaluator map that grows one
+ * inside glBegin leaves the new components stale (read_back_evaluated in
+ * src/vertex/immediate.c; seed 600025), which the four-component forms
+ * hid. */
+static void forward_color(lgl_context *c, int n, float r, float g, float b, float a)
+{
+    if (n == 3)
+        c->gl.Color3f(r, g, b);
+    else
+        c->gl.Color4f(r, g, b, a);
+}
+
+static void color_sized(int n, float r, float g, float b, float a)
 {
     lgl_context *c = lgl_cur();
     lgl_state *s = &c->st;
@@ -105,7 +118,7 @@ static void color(float r, float g, float b, float a)
     if (s->in_begin && c->imm.buffering)
         return;
     lgl_current_forwarded(c);
-    c->gl.Color4f(r, g, b, a);
+    forward_color(c, n, r, g, b, a);
     if (s->color_material) {
         lgl_state_apply_color_material(s, s->color);
         if (!c->bypass)
@@ -113,10 +126,13 @@ static void color(float r, float g, float b, float a)
     }
 }
 
+static void color3(float r, float g, float b) { color_sized(3, r, g, b, 1.0f); }
+static void color(float r, float g, float b, float a) { color_sized(4, r, g, b, a); }
+
 #define LGL_COLOR_FORMS(sfx, T, CONV)                                                                     \
-    void lgl_h_glColor3##sfx(T r, T g, T b) { color(CONV(r), CONV(g), CONV(b), 1.0f); }        \
+    void lgl_h_glColor3##sfx(T r, T g, T b) { color3(CONV(r), CONV(g), CONV(b)); }             \
     void lgl_h_glColor4##sfx(T r, T g, T b, T a) { color(CONV(r), CONV(g), CONV(b), CONV(a)); } \
-    void lgl_h_glColor3##sfx##v(const T *v) { color(CONV(v[0]), CONV(v[1]), CONV(v[2]), 1.0f); } \
+    void lgl_h_glColor3##sfx##v(const T *v) { color3(CONV(v[0]), CONV(v[1]), CONV(v[2])); }    \
     void lgl_h_glColor4##sfx##v(const T *v)                                                      \
     {                                                                                                     \
         color(CONV(v[0]), CONV(v[1]), CONV(v[2]), CONV(v[3]));                                            \

@@ -88,6 +88,7 @@ void lgl_vertex_begin(lgl_context *c, GLenum mode)
     lgl_immediate *im = &c->imm;
     im->mode = mode;
     im->buffering = lgl_vertex_lit(c);
+    im->evaluated = false;
     im->count = 0;
     im->nevents = 0;
     im->varied = 0;
@@ -373,6 +374,22 @@ static void read_back_current(lgl_context *c)
     c->gl.GetFloatv(GL_CURRENT_TEXTURE_COORDS, s->texcoord[s->active_texture]);
 }
 
+/* After an unlit block in which the backend evaluated a map: Mesa grows
+ * the map's attribute in its current vertex without writing the new
+ * components (they keep the value of the attribute after it in its
+ * layout), and its evaluation copies that vertex back; the block leaves
+ * it as the current value where GL leaves the program's (seed 600025: a
+ * glColor3f, a glNormal3b, GL_MAP1_COLOR_4, alpha = the normal's x).
+ * litgl hands the backend colours in the program's size (src/api/
+ * immediate.c) and takes the current colour back from it.  Texture
+ * coordinates still go as four (Mesa also keeps a stale r or q when a
+ * glTexCoord2f follows a glTexCoord3f in a block). */
+static void read_back_evaluated(lgl_context *c)
+{
+    lgl_state *s = &c->st;
+    c->gl.GetFloatv(GL_CURRENT_COLOR, s->color);
+}
+
 void lgl_vertex_end(lgl_context *c)
 {
     lgl_immediate *im = &c->imm;
@@ -382,6 +399,8 @@ void lgl_vertex_end(lgl_context *c)
         lgl_arrays_settle(c);
         c->gl.End();
         lgl_current_forwarded(c); /* the block's own current values */
+        if (im->evaluated && !im->in_backend_list && !im->from_list)
+            read_back_evaluated(c);
         if (im->in_backend_list) {
             c->gl.EndList();
             if (im->backend_list_executes)

@@ -58,6 +58,7 @@ typedef struct lgl_eval_maps lgl_eval_maps;
 typedef struct lgl_immediate {
     GLenum mode;
     bool buffering;  /* lit: litgl collects; else calls pass straight through */
+    bool evaluated;  /* unlit: an evaluation was handed to the backend inside the block */
     size_t count, cap;
     float *pos; /* 4 per vertex */
     float *nrm; /* 3 per vertex */

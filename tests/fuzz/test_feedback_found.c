@@ -262,11 +262,44 @@ static void check_eval_in_begin(void)
         fprintf(stderr, "  got %g %g %g %g\n", eval_tex[0], eval_tex[1], eval_tex[2], eval_tex[3]);
 }
 
+/* Seed 600025: an unlit block with a 3-component colour, then a normal
+ * (after the colour in Mesa's vertex layout), then an evaluation with
+ * GL_MAP1_COLOR_4 on.  Mesa grows the colour to the map's 4 components
+ * and moves the normal right, but the current vertex's new alpha keeps
+ * what was there, the normal's x ((2*100+1)/255 as Mesa converts a
+ * byte); its evaluation then copies that vertex back, and the block
+ * leaves it as the current colour (GL's is alpha 1).  litgl answered 1:
+ * it now takes the backend's current values after such a block. */
+static GLfloat grown_colour[4];
+
+static void eval_grows_colour(void)
+{
+    glEnable(GL_MAP1_COLOR_4);
+    glBegin(GL_POINTS);
+    glColor3f(0.5f, 0.25f, 0.125f);
+    glNormal3b(100, 80, 94);
+    glEvalCoord1f(0.5f);
+    glVertex2f(0, 0);
+    glEnd();
+    glGetFloatv(GL_CURRENT_COLOR, grown_colour);
+}
+
+static void check_eval_grows(void)
+{
+    run(eval_grows_colour, 0);
+    bool ok = grown_colour[0] == 0.5f && grown_colour[1] == 0.25f && grown_colour[2] == 0.125f &&
+              fabsf(grown_colour[3] - 201.0f / 255) < 1e-6f;
+    expect("eval-grows-colour", ok, "expected the current colour 0.5 0.25 0.125 201/255");
+    if (!ok)
+        fprintf(stderr, "  got %g %g %g %g\n", grown_colour[0], grown_colour[1], grown_colour[2], grown_colour[3]);
+}
+
 int main(void)
 {
     check_eval_meshes();
     check_cae_current();
     check_eval_in_begin();
+    check_eval_grows();
     if (failures)
         fprintf(stderr, "%d failures\n", failures);
     return failures ? 1 : 0;
