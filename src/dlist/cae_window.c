@@ -145,17 +145,14 @@ static void run_store(lgl_context *c)
         if (m->deferred[k].role == R_VERTEX)
             last_vertex = k;
     bool drop_trailing = !m->in_prim;
-    if (last_vertex == n && m->in_prim && m->ending) {
-        /* glEndList inside a block that has no vertex yet: Mesa's store
-         * holds no vertex to run, its executor stays outside glBegin, and
-         * the program's glEnd is GL_INVALID_OPERATION (piglit
-         * gl-1.0-beginend-coverage's glEndList case). */
-        if (m->fake_begin)
-            c->st.in_begin = false;
-        m->fake_begin = false;
-        m->ndeferred = 0;
-        return;
-    }
+    if (last_vertex == n && m->in_prim && m->ending)
+        /* glEndList inside a block that has no vertex yet: Mesa's executor
+         * is left inside the block as with vertices, but with
+         * GL_INVALID_OPERATION pending (unless an error is already): a
+         * query there is refused and the program's glEnd ends the block,
+         * glGetError then answering the error (piglit
+         * gl-1.0-beginend-coverage's glEndList case, seed 600050). */
+        lgl_state_error(&c->st, GL_INVALID_OPERATION);
     m->replaying = true;
     m->whole = drop_trailing || m->ending; /* the backend may stay inside after glEndList */
     if (m->fake_begin) { /* the replayed glBegin is the real one */

@@ -229,6 +229,27 @@ static void end_list_then_end(void)
     glEndList();
 }
 
+/* glEndList inside a block with no vertex (seed 600050): Mesa's executor
+ * is inside the block with GL_INVALID_OPERATION pending: a query there is
+ * refused (nothing written), glGetError answers 0, the program's glEnd
+ * ends the block and glGetError then answers the error (litgl, outside,
+ * answered the query). */
+static void end_list_then_query(void)
+{
+    GLfloat v[4] = {-1, -1, -1, -1};
+    glNewList(1, GL_COMPILE_AND_EXECUTE);
+    glBegin(GL_TRIANGLE_FAN);
+    glEndList();
+    glGetLightfv(GL_LIGHT2, GL_SPOT_CUTOFF, v);
+    note(v[0]);
+    note((float)glGetError());
+    glEnd();
+    note((float)glGetError());
+    note((float)glGetError());
+    glGetLightfv(GL_LIGHT2, GL_SPOT_CUTOFF, v);
+    note(v[0]);
+}
+
 /* glIndexMask inside a C&E list's block: not a colour index, a state
  * command refused between glBegin and glEnd (piglit
  * gl-1.0-beginend-coverage; the store's model took it for glIndex). */
@@ -252,6 +273,7 @@ int main(void)
     static const float trailing[] = {1, 1, 1, 0, 1, 0, 1, 0, 0, 0};
     static const float ended[] = {0, GL_INVALID_OPERATION, GL_INVALID_OPERATION};
     static const float refused[] = {GL_INVALID_OPERATION, 0};
+    static const float queried[] = {-1, 0, GL_INVALID_OPERATION, 0, 180, 0};
     /* Mesa 22.3.6 alone crashes on the lit feedback case with the LLVM
      * draw module on softpipe (not on llvmpipe, not without it). */
     setenv("DRAW_USE_LLVM", "0", 0);
@@ -267,6 +289,7 @@ int main(void)
         check("cae-defer-end-list-in-points", end_list_in_points, ended, 3);
         check("cae-defer-index-mask-in-block", index_mask_in_block, refused, 2);
         check("cae-defer-end-list-then-end", end_list_then_end, ended + 1, 2);
+        check("cae-defer-end-list-then-query", end_list_then_query, queried, 6);
     }
     return failures != 0;
 }
