@@ -28,6 +28,7 @@ litgl_sources = files(
   'dlist/record_arrays.c',
   'dlist/record_generic.c',
   'state/arrays.c',
+  'state/attr_sizes.c',
   'state/attrib.c',
   'state/enable.c',
   'state/lighting.c',

@@ -248,6 +248,17 @@ def lent_arrays_blind(name):
         r"gl(Vertex[234]|Normal3|Color[34]|SecondaryColor3|TexCoord[1234]|MultiTexCoord[1234]|"
         r"FogCoord|EdgeFlag|Index)(b|s|i|f|d|ub|us|ui)?v?(ARB|EXT)?$", name))
 
+# Commands after which Mesa's immediate-mode vertex keeps its attribute
+# sizes (src/state/attr_sizes.h): the current-value commands, glBegin,
+# glEnd, glMaterial and the queries.  Every other command resets litgl's
+# model of them, as a state command flushes Mesa's vertex (litgl resets
+# on more than Mesa does, which only gives GL's values).
+def keeps_attr_sizes(name):
+    return (name in ("glBegin", "glEnd", "glMaterialf", "glMaterialfv", "glMateriali", "glMaterialiv")
+            or name.startswith("glGet") or name.startswith("glIs")
+            or (lent_arrays_blind(name) and name not in LENT_ARRAYS_BLIND))
+
+
 # Compiled commands that read pixels through the unpack pixel-store state:
 # the recorder keeps the state with the data, and replay restores it.
 # With a pixel-unpack buffer bound, the recorder reads the data from the
@@ -794,13 +805,15 @@ def executor(api, cmd):
     args = cmd.arg_list()
     settle = ("    (void)lgl_c;\n" if lent_arrays_blind(cmd.name)
               else "    lgl_arrays_settle(lgl_c);\n")
+    if not keeps_attr_sizes(cmd.name):
+        settle += "    lgl_sizes_flush(&lgl_c->st.sizes);\n"
     if cmd.name in api.handled:
         return head + settle + bypassed_in_begin(cmd) + \
             "    %slgl_h_%s(%s);\n}\n\n" % (ret_prefix(cmd), cmd.name, args)
     target = api.handled_target(cmd)
     if target:
         return head + "    %slgl_x_%s(%s);\n}\n\n" % (ret_prefix(cmd), target[2:], c_args(cmd))
-    body = [] if lent_arrays_blind(cmd.name) else [settle]
+    body = [settle] if not lent_arrays_blind(cmd.name) or not keeps_attr_sizes(cmd.name) else []
     if not allowed_in_begin(cmd.name):  # bypassed, the backend judges (its C&E list records it)
         body.append("    if (__builtin_expect(lgl_c->st.in_begin, 0) && !lgl_c->bypass) {\n"
                     "        lgl_state_error(&lgl_c->st, GL_INVALID_OPERATION);\n"

@@ -9,6 +9,7 @@
 #ifndef LITGL_STATE_H
 #define LITGL_STATE_H
 
+#include "attr_sizes.h"
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <stdbool.h>
@@ -63,6 +64,7 @@ typedef struct lgl_state {
 
     float color[4], normal[3], secondary[4];
     float texcoord[LGL_MAX_TEXTURE_UNITS][4];
+    lgl_attr_sizes sizes; /* Mesa's vertex sizes behind color and texcoord */
 
     lgl_client_array vertex_array, normal_array, color_array, secondary_array;
     lgl_client_array texcoord_array[LGL_MAX_TEXTURE_UNITS];

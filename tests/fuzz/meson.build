@@ -71,3 +71,11 @@ foreach v : [['', [litgl_dep, osmesa_dep]], ['-mesa', [osmesa_dep]]]
     executable('fuzz-test-cae-defer' + v[0], files('test_cae_defer.c'), dependencies: v[1] + [m_dep]),
     suite: 'fuzz', timeout: 60)
 endforeach
+
+# Current attributes that depend on the number of components of the call
+# (seed 600007); also on OSMesa alone (the expected values are Mesa's).
+foreach v : [['', [litgl_dep, osmesa_dep, m_dep]], ['-mesa', [osmesa_dep, m_dep]]]
+  test('fuzz-attrib-forms' + v[0],
+    executable('fuzz-test-attrib-forms' + v[0], files('test_attrib_forms.c'), dependencies: v[1]),
+    suite: 'fuzz', timeout: 60)
+endforeach
