@@ -178,6 +178,24 @@ static bool block_has_vertex(const lgl_dlist *l, size_t at, size_t end)
     return false;
 }
 
+/* The first record in [at, end) before which Mesa's list compiler cuts
+ * its vertex store inside a primitive (a command allowed between glBegin
+ * and glEnd that the store does not keep: glCallList, glCallLists,
+ * glEvalCoord, glEvalPoint, as cae_window.c's K_FLUSH_IN_BEGIN), or end. */
+static size_t block_cut(const lgl_dlist *l, size_t at, size_t end)
+{
+    for (; at < end; at = next_record(l, at)) {
+        uint32_t command;
+        memcpy(&command, l->data + at, sizeof command);
+        if (command >= LGL_GL_COMMAND_COUNT)
+            continue;
+        const char *name = lgl_gl_command_names[command];
+        if (!strncmp(name, "glCallList", 10) || !strncmp(name, "glEvalCoord", 11) || !strncmp(name, "glEvalPoint", 11))
+            return at;
+    }
+    return end;
+}
+
 static bool begin_mode_valid(const lgl_dlist *l, size_t at)
 {
     GLenum mode;
@@ -214,16 +232,24 @@ static void replay(lgl_context *c, lgl_dlist *l)
              * program's primitive goes on.  A second glBegin inside the
              * list's own block is not this: Mesa compiled it as an error
              * and the list's glEnd still ends the block. */
-            size_t end = block_end(l, at);
+            size_t end = block_end(l, at), cut = block_cut(l, at, end);
             /* Mesa's list holds no empty block, but it keeps a node for a
              * primitive still open at glEndList (piglit
-             * gl-1.0-dlist-beginend's separate glBegin list). */
-            if (end >= l->size || block_has_vertex(l, at, end))
+             * gl-1.0-dlist-beginend's separate glBegin list), and one for
+             * the part of a primitive before a cut (fuzz seed 600029). */
+            if (end >= l->size || cut < end || block_has_vertex(l, at, end))
                 lgl_state_error(&c->st, GL_INVALID_OPERATION);
-            at = end;
-            if (at >= l->size)
-                break;
-            continue;
+            if (cut < end) {
+                /* The nodes after the cut do not begin a primitive: they
+                 * run inside the program's, and the block's glEnd ends it. */
+                at = cut;
+                memcpy(head, l->data + at, sizeof head);
+            } else {
+                at = end;
+                if (at >= l->size)
+                    break;
+                continue;
+            }
         }
         if (head[0] == LGL_DL_DRAW_BEGIN && c->st.in_begin) {
             /* An array draw between the program's glBegin and glEnd. */

@@ -391,6 +391,34 @@ static void material_error_keeps_store(void)
     get_error();
 }
 
+/* fuzz seed 600029: a list's block cut by a glEvalPoint (Mesa compiles
+ * its vertex store before the command, which it keeps as a node of its
+ * own), called inside the program's glBegin: the first node begins a
+ * primitive and is refused, the glEvalPoint runs, and the rest of the
+ * block, a node that does not begin, runs inside the program's primitive
+ * and its glEnd ends it.  litgl skipped the whole block and stayed
+ * inside (glGetError answered 0; Mesa's glEnd after it raises). */
+static void list_cut_block_in_begin(void)
+{
+    glNewList(5, GL_COMPILE);
+    glBegin(GL_POINTS);
+    glVertex2f(0.1f, 0.1f);
+    glEvalPoint1(0);
+    glNormal3f(0, 0, 1);
+    glVertex2f(0.2f, 0.2f);
+    glEnd();
+    glEndList();
+    get_error();
+    glBegin(GL_TRIANGLES);
+    glVertex2f(0, 0);
+    glCallList(5);
+    get_error();
+    glVertex2f(0.5f, 0);
+    glEnd();
+    get_error();
+    get_error();
+}
+
 int main(void)
 {
     static const GLenum none[] = {GL_NO_ERROR};
@@ -429,6 +457,8 @@ int main(void)
         failures++;
         fprintf(stderr, "FAIL material-error-keeps-store: glGenLists answered %u, expected 0\n", gen_in_window);
     }
+    static const GLenum cut_block[] = {GL_NO_ERROR, GL_INVALID_OPERATION, GL_INVALID_OPERATION, GL_NO_ERROR};
+    check("list-cut-block-in-begin", list_cut_block_in_begin, cut_block, 4);
     check_color_indexes();
     return failures ? 1 : 0;
 }
