@@ -145,17 +145,13 @@ static void run_store(lgl_context *c)
         if (m->deferred[k].role == R_VERTEX)
             last_vertex = k;
     bool drop_trailing = !m->in_prim;
-    if (last_vertex == n && m->in_prim && m->ending) {
-        /* glEndList inside a block that has no vertex yet: Mesa's store
-         * holds no vertex to run, its executor stays outside glBegin, and
-         * the program's glEnd is GL_INVALID_OPERATION (piglit
-         * gl-1.0-beginend-coverage's glEndList case). */
-        if (m->fake_begin)
-            c->st.in_begin = false;
-        m->fake_begin = false;
-        m->ndeferred = 0;
-        return;
-    }
+    /* glEndList inside the block, with or without a vertex in it: Mesa's
+     * executor is left inside the block's glBegin (glIsList, glGenLists
+     * refused) and GL_INVALID_OPERATION is recorded (the program's glEnd
+     * is followed by it: piglit gl-1.0-beginend-coverage's glEndList
+     * case; fuzz seed 600008). */
+    if (m->in_prim && m->ending)
+        lgl_state_error(&c->st, GL_INVALID_OPERATION);
     m->replaying = true;
     m->whole = drop_trailing || m->ending; /* the backend may stay inside after glEndList */
     if (m->fake_begin) { /* the replayed glBegin is the real one */

@@ -419,6 +419,35 @@ static void list_cut_block_in_begin(void)
     get_error();
 }
 
+/* fuzz seed 600008: glEndList inside a GL_COMPILE_AND_EXECUTE list's own
+ * block, with no vertex in it (and with one): Mesa's executor is left
+ * inside the block's glBegin, so glIsList of the list just made answers 0
+ * and glGetError 0, and GL_INVALID_OPERATION is recorded: the glEnd that
+ * follows is followed by it.  litgl left the empty block outside (glIsList
+ * answered 1) and recorded no error after one with a vertex. */
+static int end_list_is_list[2], end_list_vertex;
+
+static void end_list_in_block(void)
+{
+    glNewList(6, GL_COMPILE_AND_EXECUTE);
+    glBegin(GL_LINES);
+    if (end_list_vertex)
+        glVertex2f(0, 0);
+    glEndList();
+    get_error();
+    end_list_is_list[end_list_vertex] = glIsList(6);
+    glEnd();
+    get_error();
+    glNewList(7, GL_COMPILE_AND_EXECUTE); /* glEnd at once: the error is glEndList's */
+    glBegin(GL_LINES);
+    if (end_list_vertex)
+        glVertex2f(0, 0);
+    glEndList();
+    glEnd();
+    get_error();
+    get_error();
+}
+
 int main(void)
 {
     static const GLenum none[] = {GL_NO_ERROR};
@@ -459,6 +488,15 @@ int main(void)
     }
     static const GLenum cut_block[] = {GL_NO_ERROR, GL_INVALID_OPERATION, GL_INVALID_OPERATION, GL_NO_ERROR};
     check("list-cut-block-in-begin", list_cut_block_in_begin, cut_block, 4);
+    static const GLenum end_list[] = {GL_NO_ERROR, GL_INVALID_OPERATION, GL_INVALID_OPERATION, GL_NO_ERROR};
+    for (end_list_vertex = 0; end_list_vertex < 2; end_list_vertex++)
+        check(end_list_vertex ? "end-list-in-block vertex" : "end-list-in-block empty", end_list_in_block, end_list,
+              4);
+    if (end_list_is_list[0] || end_list_is_list[1]) {
+        failures++;
+        fprintf(stderr, "FAIL end-list-in-block: glIsList answered %d %d, expected 0 0\n", end_list_is_list[0],
+                end_list_is_list[1]);
+    }
     check_color_indexes();
     return failures ? 1 : 0;
 }
