@@ -145,13 +145,14 @@ static void run_store(lgl_context *c)
         if (m->deferred[k].role == R_VERTEX)
             last_vertex = k;
     bool drop_trailing = !m->in_prim;
-    if (last_vertex == n && m->in_prim && m->ending)
-        /* glEndList inside a block that has no vertex yet: Mesa's executor
-         * is left inside the block as with vertices, but with
-         * GL_INVALID_OPERATION pending (unless an error is already): a
-         * query there is refused and the program's glEnd ends the block,
-         * glGetError then answering the error (piglit
-         * gl-1.0-beginend-coverage's glEndList case, seed 600050). */
+    /* glEndList inside the block, with or without a vertex in it: Mesa's
+     * executor is left inside the block's glBegin (a query there is
+     * refused; glIsList, glGenLists too) and GL_INVALID_OPERATION is
+     * recorded, unless an error is already: the program's glEnd ends the
+     * block and glGetError then answers it (piglit
+     * gl-1.0-beginend-coverage's glEndList case; fuzz seeds 600008,
+     * 600050). */
+    if (m->in_prim && m->ending)
         lgl_state_error(&c->st, GL_INVALID_OPERATION);
     m->replaying = true;
     m->whole = drop_trailing || m->ending; /* the backend may stay inside after glEndList */
@@ -285,6 +286,11 @@ static bool material_stored(unsigned command, const unsigned char *payload)
         v = ints ? (float)i : v;
     }
     return v >= 0 && v <= 128;
+}
+
+bool lgl_cae_cuts_primitive(unsigned command)
+{
+    return command < LGL_GL_COMMAND_COUNT && class_of(command).kind == K_FLUSH_IN_BEGIN;
 }
 
 GLenum lgl_cae_compile_error(unsigned command, const unsigned char *payload, size_t bytes)

@@ -76,6 +76,10 @@ void lgl_cae_free(lgl_cae_model *m);
  * a bad mode, a glMaterial of a bad face or name, litgl's error records),
  * or GL_NO_ERROR. */
 GLenum lgl_cae_compile_error(unsigned command, const unsigned char *payload, size_t bytes);
+/* Whether Mesa's list compiler cuts its vertex store before the command
+ * inside a primitive, keeping the command as a node of its own (glCallList,
+ * glCallLists, glEvalCoord, glEvalPoint). */
+bool lgl_cae_cuts_primitive(unsigned command);
 /* For the entry points of compiled commands: lgl_cae_mark before the
  * command is recorded, lgl_cae_deferred after: whether what it recorded
  * went into Mesa's vertex store, to run later (the command is then not

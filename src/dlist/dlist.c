@@ -162,11 +162,38 @@ static size_t block_end(const lgl_dlist *l, size_t at)
     return l->size;
 }
 
+/* The first record in [at, end) before which Mesa's list compiler cuts
+ * its vertex store inside a primitive (lgl_cae_cuts_primitive: glCallList,
+ * glCallLists, glEvalCoord, glEvalPoint), or end. */
+static size_t block_cut(const lgl_dlist *l, size_t at, size_t end)
+{
+    for (; at < end; at = next_record(l, at)) {
+        uint32_t command;
+        memcpy(&command, l->data + at, sizeof command);
+        if (lgl_cae_cuts_primitive(command))
+            return at;
+    }
+    return end;
+}
+
 static bool begin_mode_valid(const lgl_dlist *l, size_t at)
 {
     GLenum mode;
     memcpy(&mode, l->data + at + 8, sizeof mode);
     return lgl_valid_mode(mode);
+}
+
+/* The compile errors (lgl_cae_compile_error) of the records in [at, end):
+ * those of a block Mesa's list holds ahead of the block's node. */
+static void raise_compile_errors(lgl_context *c, const lgl_dlist *l, size_t at, size_t end)
+{
+    for (; at < end; at = next_record(l, at)) {
+        uint32_t head[2];
+        memcpy(head, l->data + at, sizeof head);
+        GLenum error = lgl_cae_compile_error(head[0], l->data + at + 8, head[1]);
+        if (error != GL_NO_ERROR)
+            lgl_state_error(&c->st, error);
+    }
 }
 
 /* The errors of the records from `at` on that Mesa's list holds ahead of
@@ -221,18 +248,28 @@ static void replay(lgl_context *c, lgl_dlist *l)
              * program's primitive goes on.  A second glBegin inside the
              * list's own block is not this: Mesa compiled it as an error
              * and the list's glEnd still ends the block. */
-            size_t end = block_end(l, at);
+            size_t end = block_end(l, at), cut = block_cut(l, at, end);
             /* Any block is a node, an empty one or one with attributes
              * only too (test_dlist_draws), as is a primitive still open
              * at glEndList (piglit gl-1.0-dlist-beginend's separate
-             * glBegin list). */
-            if (end < l->size)
+             * glBegin list) and the part of a primitive before a cut
+             * (fuzz seed 600029).  Errors Mesa compiled ahead of that
+             * node come first. */
+            raise_compile_errors(c, l, next_record(l, at), cut);
+            if (cut == end && end < l->size)
                 raise_errors_ahead_of_node(c, l, next_record(l, end));
             lgl_state_error(&c->st, GL_INVALID_OPERATION);
-            at = end;
-            if (at >= l->size)
-                break;
-            continue;
+            if (cut < end) {
+                /* The nodes after the cut do not begin a primitive: they
+                 * run inside the program's, and the block's glEnd ends it. */
+                at = cut;
+                memcpy(head, l->data + at, sizeof head);
+            } else {
+                at = end;
+                if (at >= l->size)
+                    break;
+                continue;
+            }
         }
         if (head[0] == LGL_DL_DRAW_BEGIN && c->st.in_begin) {
             /* An array draw between the program's glBegin and glEnd. */

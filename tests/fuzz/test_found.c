@@ -413,6 +413,63 @@ static void backend_error_kept_in_begin(void)
     get_error();
 }
 
+/* fuzz seed 600029: a list's block cut by a glEvalPoint (Mesa compiles
+ * its vertex store before the command, which it keeps as a node of its
+ * own), called inside the program's glBegin: the first node begins a
+ * primitive and is refused, the glEvalPoint runs, and the rest of the
+ * block, a node that does not begin, runs inside the program's primitive
+ * and its glEnd ends it.  litgl skipped the whole block and stayed
+ * inside (glGetError answered 0; Mesa's glEnd after it raises). */
+static void list_cut_block_in_begin(void)
+{
+    glNewList(5, GL_COMPILE);
+    glBegin(GL_POINTS);
+    glVertex2f(0.1f, 0.1f);
+    glEvalPoint1(0);
+    glNormal3f(0, 0, 1);
+    glVertex2f(0.2f, 0.2f);
+    glEnd();
+    glEndList();
+    get_error();
+    glBegin(GL_TRIANGLES);
+    glVertex2f(0, 0);
+    glCallList(5);
+    get_error();
+    glVertex2f(0.5f, 0);
+    glEnd();
+    get_error();
+    get_error();
+}
+
+/* fuzz seed 600008: glEndList inside a GL_COMPILE_AND_EXECUTE list's own
+ * block, with no vertex in it (and with one): Mesa's executor is left
+ * inside the block's glBegin, so glIsList of the list just made answers 0
+ * and glGetError 0, and GL_INVALID_OPERATION is recorded: the glEnd that
+ * follows is followed by it.  litgl left the empty block outside (glIsList
+ * answered 1) and recorded no error after one with a vertex. */
+static int end_list_is_list[2], end_list_vertex;
+
+static void end_list_in_block(void)
+{
+    glNewList(6, GL_COMPILE_AND_EXECUTE);
+    glBegin(GL_LINES);
+    if (end_list_vertex)
+        glVertex2f(0, 0);
+    glEndList();
+    get_error();
+    end_list_is_list[end_list_vertex] = glIsList(6);
+    glEnd();
+    get_error();
+    glNewList(7, GL_COMPILE_AND_EXECUTE); /* glEnd at once: the error is glEndList's */
+    glBegin(GL_LINES);
+    if (end_list_vertex)
+        glVertex2f(0, 0);
+    glEndList();
+    glEnd();
+    get_error();
+    get_error();
+}
+
 int main(void)
 {
     static const GLenum none[] = {GL_NO_ERROR};
@@ -453,6 +510,17 @@ int main(void)
     }
     static const GLenum kept[] = {GL_INVALID_ENUM, GL_NO_ERROR, GL_INVALID_VALUE, GL_NO_ERROR};
     check("backend-error-kept-in-begin", backend_error_kept_in_begin, kept, 4);
+    static const GLenum cut_block[] = {GL_NO_ERROR, GL_INVALID_OPERATION, GL_INVALID_OPERATION, GL_NO_ERROR};
+    check("list-cut-block-in-begin", list_cut_block_in_begin, cut_block, 4);
+    static const GLenum end_list[] = {GL_NO_ERROR, GL_INVALID_OPERATION, GL_INVALID_OPERATION, GL_NO_ERROR};
+    for (end_list_vertex = 0; end_list_vertex < 2; end_list_vertex++)
+        check(end_list_vertex ? "end-list-in-block vertex" : "end-list-in-block empty", end_list_in_block, end_list,
+              4);
+    if (end_list_is_list[0] || end_list_is_list[1]) {
+        failures++;
+        fprintf(stderr, "FAIL end-list-in-block: glIsList answered %d %d, expected 0 0\n", end_list_is_list[0],
+                end_list_is_list[1]);
+    }
     check_color_indexes();
     return failures ? 1 : 0;
 }

@@ -244,6 +244,17 @@ static void s_blocks_in_begin(dc_result *r)
     glCallList(9);
     glEnd();
     dc_error(r, "block, bad glLight");
+    glNewList(10, GL_COMPILE);
+    glBegin(GL_TRIANGLES);
+    glVertex2f(0, 0);
+    glMaterialfv(GL_BACK, 0x68, v);
+    glVertex2f(1, 0);
+    glEnd();
+    glEndList();
+    glBegin(GL_QUADS);
+    glCallList(10);
+    glEnd();
+    dc_error(r, "bad glMaterial inside the block");
 }
 
 /* Base vertex: the indices are offset before the arrays are read. */
