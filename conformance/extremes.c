@@ -492,7 +492,8 @@ static void run_core(row *r, enum lgl_precision prec, bool rejected, result *out
         const float *col = r->c.per_vertex_color ? m->col + 4 * i : white;
         cr[i] = col[0], cg[i] = col[1], cb[i] = col[2], ca[i] = col[3];
     }
-    lgl_vertex_batch in = {n, x, y, z, w, nx, ny, nz, cr, cg, cb, ca};
+    lgl_vertex_batch in = {.count = n, .x = x, .y = y, .z = z, .w = w, .nx = nx, .ny = ny, .nz = nz,
+                           .r = cr, .g = cg, .b = cb, .a = ca};
     /* Each output gets its 4n floats and a guard band after it: the core
      * must write exactly `count` vertices (light.h). */
     enum { GUARD = 256 };

@@ -412,6 +412,44 @@ static void KN(load_component)(REAL *dst, const float *src, size_t start, int n,
 #endif
 }
 
+/* The first ncomp components of n packed structures of `stride` floats
+ * (3 or 4) into dst[0..ncomp), padded like load_component: the gather's
+ * transpose done into the block.  Four structures at a time, a 4 x 4
+ * transpose of 16-byte loads; with stride 3 the fourth load reads one
+ * float past its structure, so the last four go one by one. */
+LGL_INLINE void KN(load_packed)(REAL *const dst[], int ncomp, const float *src, int stride, int n, int padded,
+                                const REAL pad[])
+{
+    UNROLLED for (int k = 0; k < ncomp; k++)
+        for (int j = n / VN * VN; j < padded; j += VN)
+            *(V *)&dst[k][j] = VS(pad[k]);
+    int i = 0;
+#if !REAL_DOUBLE
+    typedef float v4 __attribute__((vector_size(16)));
+    typedef int32_t v4i __attribute__((vector_size(16)));
+    int whole = stride == 4 ? n : n - 1;
+    size_t st = (size_t)stride;
+    for (; i + 4 <= whole; i += 4) {
+        const float *e = src + (size_t)i * st;
+        v4 r0, r1, r2, r3;
+        memcpy(&r0, e, sizeof r0);
+        memcpy(&r1, e + st, sizeof r1);
+        memcpy(&r2, e + 2 * st, sizeof r2);
+        memcpy(&r3, e + 3 * st, sizeof r3);
+        v4 t0 = __builtin_shuffle(r0, r1, (v4i){0, 4, 1, 5}), t1 = __builtin_shuffle(r2, r3, (v4i){0, 4, 1, 5});
+        v4 t2 = __builtin_shuffle(r0, r1, (v4i){2, 6, 3, 7}), t3 = __builtin_shuffle(r2, r3, (v4i){2, 6, 3, 7});
+        *(v4 *)&dst[0][i] = __builtin_shuffle(t0, t1, (v4i){0, 1, 4, 5});
+        *(v4 *)&dst[1][i] = __builtin_shuffle(t0, t1, (v4i){2, 3, 6, 7});
+        *(v4 *)&dst[2][i] = __builtin_shuffle(t2, t3, (v4i){0, 1, 4, 5});
+        if (ncomp == 4)
+            *(v4 *)&dst[3][i] = __builtin_shuffle(t2, t3, (v4i){2, 3, 6, 7});
+    }
+#endif
+    for (; i < n; i++)
+        UNROLLED for (int k = 0; k < ncomp; k++)
+            dst[k][i] = (REAL)src[(size_t)i * (size_t)stride + (size_t)k];
+}
+
 static void KN(load_block)(const lgl_vertex_batch *in, size_t start, int n, bool colours, struct KN(block) *b)
 {
     /* The per-vertex stages run over nv vectors; the pow stages take PW
@@ -420,13 +458,30 @@ static void KN(load_block)(const lgl_vertex_batch *in, size_t start, int n, bool
     b->nvp = (b->nv + PW - 1) / PW * PW;
     int padded = b->nvp * VN;
     /* The padding is an ordinary vertex, so the fast path accepts it. */
-    KN(load_component)((REAL *)b->px, in->x, start, n, padded, C(0));
-    KN(load_component)((REAL *)b->py, in->y, start, n, padded, C(0));
-    KN(load_component)((REAL *)b->pz, in->z, start, n, padded, C(0));
-    KN(load_component)((REAL *)b->pw, in->w, start, in->w ? n : 0, padded, C(1));
-    KN(load_component)((REAL *)b->qx, in->nx, start, n, padded, C(0));
-    KN(load_component)((REAL *)b->qy, in->ny, start, n, padded, C(0));
-    KN(load_component)((REAL *)b->qz, in->nz, start, n, padded, C(1));
+    static const REAL pos_pad[4] = {C(0), C(0), C(0), C(1)}, nrm_pad[3] = {C(0), C(0), C(1)};
+    if (in->xyz) {
+        REAL *const dst[4] = {(REAL *)b->px, (REAL *)b->py, (REAL *)b->pz, (REAL *)b->pw};
+        const float *xyz = in->xyz + start * (size_t)in->xyz_stride;
+        if (in->xyz_stride == 4) {
+            KN(load_packed)(dst, 4, xyz, 4, n, padded, pos_pad);
+        } else {
+            KN(load_packed)(dst, 3, xyz, 3, n, padded, pos_pad);
+            KN(load_component)((REAL *)b->pw, NULL, start, 0, padded, C(1));
+        }
+    } else {
+        KN(load_component)((REAL *)b->px, in->x, start, n, padded, C(0));
+        KN(load_component)((REAL *)b->py, in->y, start, n, padded, C(0));
+        KN(load_component)((REAL *)b->pz, in->z, start, n, padded, C(0));
+        KN(load_component)((REAL *)b->pw, in->w, start, in->w ? n : 0, padded, C(1));
+    }
+    if (in->nxyz) {
+        REAL *const dst[3] = {(REAL *)b->qx, (REAL *)b->qy, (REAL *)b->qz};
+        KN(load_packed)(dst, 3, in->nxyz + start * (size_t)in->nxyz_stride, in->nxyz_stride, n, padded, nrm_pad);
+    } else {
+        KN(load_component)((REAL *)b->qx, in->nx, start, n, padded, C(0));
+        KN(load_component)((REAL *)b->qy, in->ny, start, n, padded, C(0));
+        KN(load_component)((REAL *)b->qz, in->nz, start, n, padded, C(1));
+    }
     if (!colours)
         return;
     const float *src[4] = {in->r, in->g, in->b, in->a};
@@ -721,6 +776,15 @@ static void KN(fast_vertices)(const struct lgl_plan_private *pp, struct KN(block
     bool normalize = pp->bits & LGL_PLAN_NORMALIZE, local = pp->bits & LGL_PLAN_LOCAL_VIEWER;
     bool colours = pp->bits & LGL_PLAN_COLOR_MATERIAL;
     int faces = (pp->bits & LGL_PLAN_TWO_SIDE) ? 2 : 1;
+    /* The usual scene colour, one constant a face (colour material
+     * replacing neither emission nor ambient), read once, not per vector. */
+    bool constant[2];
+    V base[2][3];
+    for (int face = 0; face < 2; face++) {
+        constant[face] = !(p->face[face].cm & (LGL_CMP_EMISSION | LGL_CMP_AMBIENT));
+        for (int c = 0; c < 3; c++)
+            base[face][c] = VS(p->face[face].base[c]);
+    }
     for (int j = 0; j < b->nv; j++) {
         V x = b->px[j], y = b->py[j], z = b->pz[j], w = b->pw[j];
         V X = C(m[0]) * x + C(m[4]) * y + C(m[8]) * z + C(m[12]) * w;
@@ -767,12 +831,14 @@ static void KN(fast_vertices)(const struct lgl_plan_private *pp, struct KN(block
 
         for (int face = 0; face < faces; face++) {
             const PFT *f = &p->face[face];
-            for (int c = 0; c < 3; c++) {
+            UNROLLED for (int c = 0; c < 3; c++)
                 b->spec[face][c][j] = VS(0);
-                if (!(f->cm & (LGL_CMP_EMISSION | LGL_CMP_AMBIENT))) {
-                    b->sum[face][c][j] = VS(f->base[c]); /* the usual case: one constant */
-                    continue;
-                }
+            if (constant[face]) {
+                UNROLLED for (int c = 0; c < 3; c++)
+                    b->sum[face][c][j] = base[face][c];
+                continue;
+            }
+            for (int c = 0; c < 3; c++) {
                 V e = (f->cm & LGL_CMP_EMISSION) ? b->col[c][j] : VS(f->emission[c]);
                 V a = (f->cm & LGL_CMP_AMBIENT) ? b->col[c][j] * C(p->scene_ambient[c]) : VS(f->scene[c]);
                 b->sum[face][c][j] = e + a;

@@ -99,6 +99,13 @@ typedef struct lgl_vertex_batch {
     const float *x, *y, *z, *w;
     const float *nx, *ny, *nz;
     const float *r, *g, *b, *a;
+    /* Or, where non-NULL (x..w, nx..nz then unread): packed structures,
+     * `count` positions of xyz_stride floats (3: x y z, w = 1; 4: x y z w)
+     * and normals of nxyz_stride floats (3 or 4: nx ny nz, the fourth
+     * unread), read straight into the kernel's blocks with no staging
+     * copy (litgl's own vertex stores, the program's packed float arrays). */
+    const float *xyz, *nxyz;
+    int xyz_stride, nxyz_stride;
 } lgl_vertex_batch;
 
 /* Lit colours, array of structures (RGBA, 4 floats per vertex), each

@@ -84,6 +84,17 @@ void lgl_light_range(lgl_context *c, const lgl_lit_source *src, size_t first, si
     lgl_light_range_soa(c, src, first, count, out, c->scratch.soa);
 }
 
+/* The stride in floats (3 or 4) of a GL_FLOAT array of size 3 or 4 that
+ * the kernel can read as it is (lgl_vertex_batch's packed input): 12 or
+ * 16 bytes apart, float-aligned; 0 for any other. */
+static int packed_stride(const lgl_client_array *a)
+{
+    if (a->type != GL_FLOAT || a->bgra || (a->size != 3 && a->size != 4) || ((uintptr_t)a->ptr & 3u))
+        return 0;
+    int stride = a->stride ? a->stride : a->size * 4;
+    return stride == 12 || stride == 16 ? stride / 4 : 0;
+}
+
 void lgl_light_range_soa(lgl_context *c, const lgl_lit_source *src, size_t first, size_t count,
                          const lgl_lit_batch *out, float *soa)
 {
@@ -94,11 +105,27 @@ void lgl_light_range_soa(lgl_context *c, const lgl_lit_source *src, size_t first
     float *col[4] = {soa + 7 * CHUNK, soa + 8 * CHUNK, soa + 9 * CHUNK, soa + 10 * CHUNK};
     static const float pos_default[4] = {0, 0, 0, 1};
     bool need_color = s->color_material;
+    /* The kernel reads a packed position's w when its stride is 4 floats,
+     * so positions go packed only tightly packed (size 3 or 4); normals
+     * (size 3) 12 or 16 bytes apart. */
+    int pos_stride = packed_stride(src->vertex) == src->vertex->size ? src->vertex->size : 0;
+    bool normals = src->normal && src->normal->enabled;
+    int nrm_stride = normals && src->normal->size == 3 ? packed_stride(src->normal) : 0;
     for (size_t done = 0; done < count; done += CHUNK) {
         size_t n = count - done < CHUNK ? count - done : CHUNK;
         size_t at = first + done;
-        lgl_gather(src->vertex, at, n, 4, pos_default, false, pos);
-        if (src->normal && src->normal->enabled)
+        lgl_vertex_batch in = {.count = n, .x = pos[0], .y = pos[1], .z = pos[2], .w = pos[3],
+                               .nx = nrm[0], .ny = nrm[1], .nz = nrm[2]};
+        if (pos_stride) {
+            in.xyz = (const float *)src->vertex->ptr + at * (size_t)pos_stride;
+            in.xyz_stride = pos_stride;
+        } else {
+            lgl_gather(src->vertex, at, n, 4, pos_default, false, pos);
+        }
+        if (nrm_stride) {
+            in.nxyz = (const float *)src->normal->ptr + at * (size_t)nrm_stride;
+            in.nxyz_stride = nrm_stride;
+        } else if (normals)
             lgl_gather(src->normal, at, n, 3, pos_default, true, nrm);
         else
             lgl_fill(n, 3, s->normal, nrm);
@@ -108,8 +135,6 @@ void lgl_light_range_soa(lgl_context *c, const lgl_lit_source *src, size_t first
             else
                 lgl_fill(n, 4, s->color, col);
         }
-        lgl_vertex_batch in = {.count = n, .x = pos[0], .y = pos[1], .z = pos[2], .w = pos[3],
-                               .nx = nrm[0], .ny = nrm[1], .nz = nrm[2]};
         if (need_color) {
             in.r = col[0];
             in.g = col[1];

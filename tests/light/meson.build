@@ -12,6 +12,7 @@ light_tests = [
   'test_range',
   'test_phong',
   'test_plan_update',
+  'test_packed',
 ]
 
 foreach t : light_tests
