@@ -349,8 +349,9 @@ static void check_color_indexes(void)
  * compiled in its place, not a block: called inside the program's
  * glBegin, the list's stray glEnd after it ends the program's primitive
  * (litgl skipped to that glEnd as the end of the list's block, and stayed
- * inside: glGetError answered 0).  The list's empty block is no node of
- * Mesa's: no GL_INVALID_OPERATION for it. */
+ * inside: glGetError answered 0).  The list's empty block is a node of
+ * Mesa's, but the bad glBegin's GL_INVALID_ENUM, compiled ahead of it, is
+ * the error GL keeps (dlist.c's raise_errors_ahead_of_node). */
 static void list_bad_begin_in_begin(void)
 {
     glNewList(10, GL_COMPILE_AND_EXECUTE);
