@@ -52,35 +52,20 @@ fuzz_found_mesa = executable('fuzz-test-found-mesa', files('test_found.c'),
 test('fuzz-found', fuzz_found, suite: 'fuzz', timeout: 60)
 test('fuzz-found-mesa', fuzz_found_mesa, suite: 'fuzz', timeout: 60)
 
-# A context destroyed while current after drawing (litgl freed its lent
-# immediate arrays first: Mesa crashed); also on OSMesa alone.
-foreach v : [['', [litgl_dep, osmesa_dep], []], ['-mesa', [osmesa_dep], ['-DMESA_ALONE']]]
-  test('fuzz-destroy-current' + v[0],
-    executable('fuzz-test-destroy-current' + v[0], files('test_destroy_current.c'), dependencies: v[1],
-      c_args: v[2]),
-    suite: 'fuzz', timeout: 60)
-endforeach
-
-# Feedback differences the fuzzer found (test_feedback_found.c), and the
-# same program on OSMesa alone.
-foreach v : [['', [litgl_dep, osmesa_dep, m_dep]], ['-mesa', [osmesa_dep, m_dep]]]
-  test('fuzz-feedback-found' + v[0],
-    executable('fuzz-test-feedback-found' + v[0], files('test_feedback_found.c'), dependencies: v[1]),
-    suite: 'fuzz', timeout: 60)
-endforeach
-
-# GL_COMPILE_AND_EXECUTE blocks run when Mesa's vertex store closes; also
-# on OSMesa alone (the expected values are Mesa's).
-foreach v : [['', [litgl_dep, osmesa_dep]], ['-mesa', [osmesa_dep]]]
-  test('fuzz-cae-defer' + v[0],
-    executable('fuzz-test-cae-defer' + v[0], files('test_cae_defer.c'), dependencies: v[1] + [m_dep]),
-    suite: 'fuzz', timeout: 60)
-endforeach
-
-# Current attributes that depend on the number of components of the call
-# (seed 600007); also on OSMesa alone (the expected values are Mesa's).
-foreach v : [['', [litgl_dep, osmesa_dep, m_dep]], ['-mesa', [osmesa_dep, m_dep]]]
-  test('fuzz-attrib-forms' + v[0],
-    executable('fuzz-test-attrib-forms' + v[0], files('test_attrib_forms.c'), dependencies: v[1]),
-    suite: 'fuzz', timeout: 60)
+# Programs of litgl's own, each run through litgl and on OSMesa alone (the
+# `-mesa` twin, built with -DMESA_ALONE; the expected values are Mesa's):
+# - destroy-current: a context destroyed while current after drawing (litgl
+#   freed its lent immediate arrays first: Mesa crashed);
+# - feedback-found: feedback differences the fuzzer found;
+# - cae-defer: GL_COMPILE_AND_EXECUTE blocks run when Mesa's vertex store
+#   closes;
+# - attrib-forms: current attributes that depend on the number of
+#   components of the call (seed 600007).
+foreach t : ['destroy-current', 'feedback-found', 'cae-defer', 'attrib-forms']
+  source = files('test_' + t.underscorify() + '.c')
+  foreach v : [['', [litgl_dep, osmesa_dep, m_dep], []], ['-mesa', [osmesa_dep, m_dep], ['-DMESA_ALONE']]]
+    test('fuzz-' + t + v[0],
+      executable('fuzz-test-' + t + v[0], source, dependencies: v[1], c_args: v[2]),
+      suite: 'fuzz', timeout: 60)
+  endforeach
 endforeach
